@@ -1,0 +1,41 @@
+# Thin wrapper over CMake. `make demo` and `make test` do all set-up.
+BUILD      ?= build
+BUILD_ASAN ?= build-asan
+JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
+CMAKE_FLAGS ?=
+
+.PHONY: all deps configure test test-asan demo bench soak fuzz clean
+
+all: configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+# Installs missing Debian packages (as root) or prints the apt-get line.
+deps:
+	@pkg-config --exists gsl fftw3 libconfig plplot libxml-2.0 cmocka \
+	  && dpkg-query -W plplot-driver-cairo >/dev/null 2>&1 \
+	  || ./scripts/install-deps
+
+configure: deps
+	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) >/dev/null
+
+test: all
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+test-asan: deps
+	@cmake -S . -B $(BUILD_ASAN) >/dev/null \
+	  -DCMAKE_BUILD_TYPE=Debug -DMGI_SANITIZE=ON $(CMAKE_FLAGS)
+	cmake --build $(BUILD_ASAN) -j $(JOBS)
+	cd $(BUILD_ASAN) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --output-on-failure -j $(JOBS)
+
+demo: all
+	./scripts/demo $(BUILD)
+
+bench: all
+	@./scripts/install-deps || true
+	cmake --build $(BUILD) -j $(JOBS) --target benchmarks
+	./scripts/bench $(BUILD)
+
+clean:
+	rm -rf $(BUILD) $(BUILD_ASAN)

@@ -1,0 +1,27 @@
+/* An accepted numeric interval, and how it reads in error messages. */
+#ifndef MGISO_RANGE_H
+#define MGISO_RANGE_H
+
+#include <math.h>
+#include <stdbool.h>
+
+typedef struct {
+    double lo, hi;
+    bool lo_open, hi_open;
+    const char *text; /* e.g. "> 0 Hz" */
+} mgi_range;
+
+#define MGI_RANGE_ANY(text) ((mgi_range){ -INFINITY, INFINITY, false, false, text })
+#define MGI_RANGE_POSITIVE(text) ((mgi_range){ 0.0, INFINITY, true, false, text })
+#define MGI_RANGE_NONNEG(text) ((mgi_range){ 0.0, INFINITY, false, false, text })
+#define MGI_RANGE_CLOSED(lo, hi, text) ((mgi_range){ lo, hi, false, false, text })
+
+/* Finite and inside r. */
+static inline bool mgi_range_contains(mgi_range r, double v)
+{
+    if (!isfinite(v) || v < r.lo || (r.lo_open && v == r.lo))
+        return false;
+    return !(v > r.hi || (r.hi_open && v == r.hi));
+}
+
+#endif
