@@ -1,0 +1,177 @@
+/* 6-DOF controller step: estimation, the eq (19) law per DOF or per axis,
+ * allocation to attractive magnets and the exact current inversion. */
+#include "mgiso/ctrl_six.h"
+
+#include <math.h>
+
+static mgi_real r_sqrt(mgi_real x)
+{
+#if defined(MGI_CTRL_FLOAT) && MGI_CTRL_FLOAT
+    return sqrtf(x);
+#else
+    return sqrt(x);
+#endif
+}
+
+static mgi_real r_max(mgi_real a, mgi_real b)
+{
+    return a > b ? a : b;
+}
+
+static mgi_real r_min(mgi_real a, mgi_real b)
+{
+    return a < b ? a : b;
+}
+
+/* Reject non-finite samples: hold the last good value, raise the flag. */
+static uint32_t accept(mgi_ctrl_six *s, const mgi_real *gap, const mgi_real *acc)
+{
+    uint32_t flags = 0;
+    for (size_t c = 0; c < s->p.n_ch; c++) {
+        if (mgi_ctrl_finite(gap[c]))
+            s->y_good[c] = gap[c];
+        else
+            flags |= MGI_CTRL_SIX_FAULT_INPUT;
+        if (mgi_ctrl_finite(acc[c]))
+            s->acc_good[c] = acc[c];
+        else
+            flags |= MGI_CTRL_SIX_FAULT_INPUT;
+    }
+    if (flags)
+        s->fault_count++;
+    return flags;
+}
+
+/* One axis (a DOF or a sensor axis) of eq (19): q its coordinate, f the
+ * measured specific force along it, g_known the known gravity along it.
+ * Returns the commanded acceleration including gravity support. */
+static mgi_real axis_law(mgi_ctrl_six *s, size_t i, mgi_real q, mgi_real f, mgi_real g_known,
+                         uint32_t *flags)
+{
+    const mgi_ctrl_six_params *p = &s->p;
+    bool est = p->gravity_estimate_hz > 0;
+    if (!s->primed) { /* start in the steady state of the first sample */
+        s->q_prev[i] = q;
+        s->g_est[i] = est ? -f : g_known;
+        s->f_prev[i] = f;
+        s->a_prev[i] = f + s->g_est[i];
+    }
+    if (est)
+        s->g_est[i] = s->g_a * s->g_est[i] - s->g_b * (f + s->f_prev[i]);
+    mgi_real g = s->g_est[i], a = f + g;
+    s->qd[i] = s->d_a * s->qd[i] + s->d_b * (q - s->q_prev[i]);
+    if (p->base_feedforward)
+        s->vb[i] = s->v_a * s->vb[i] + s->v_b * (a + s->a_prev[i]);
+    mgi_real lim = p->integral_limit_m_s;
+    s->integ[i] += s->ki[i] * s->half_t * (q + s->q_prev[i]);
+    if (s->integ[i] > lim || s->integ[i] < -lim) {
+        s->integ[i] = s->integ[i] > 0 ? lim : -lim;
+        *flags |= MGI_CTRL_SIX_INT_CLAMP;
+    }
+    s->q_prev[i] = q;
+    s->a_prev[i] = a;
+    s->f_prev[i] = f;
+    return -(s->kp[i] * q + s->kd[i] * (s->qd[i] + s->vb[i]) + s->integ[i]) - g;
+}
+
+/* Null-space preload of opposed pairs, clip of lone magnets. */
+static void preload(const mgi_ctrl_six *s, mgi_real *f, uint32_t *flags)
+{
+    mgi_real bias = s->p.bias_force_n, floor_n = MGI_R(0.05) * bias;
+    for (size_t j = 0; j < s->p.n_mag; j++) {
+        int k = s->pair[j];
+        if (k < 0) {
+            if (f[j] < 0) {
+                f[j] = 0;
+                *flags |= MGI_CTRL_SIX_FORCE_CLIP;
+            }
+        } else if ((size_t)k > j) {
+            mgi_real add = r_max(bias, floor_n - r_min(f[j], f[k]));
+            f[j] += add;
+            f[k] += add;
+        }
+    }
+}
+
+/* i = h sqrt(F / kappa), limited. */
+static void invert(const mgi_ctrl_six *s, mgi_ctrl_six_out *out)
+{
+    const mgi_ctrl_six_params *p = &s->p;
+    for (size_t j = 0; j < p->n_mag; j++) {
+        mgi_real h = r_max(out->gap_est_m[j], MGI_R(0.05) * p->mag_gap_m[j]);
+        out->gap_est_m[j] = h;
+        mgi_real i = h * r_sqrt(r_max(out->force_n[j], 0) / p->mag_kappa[j]);
+        if (i > p->mag_imax_a[j]) {
+            i = p->mag_imax_a[j];
+            out->flags |= MGI_CTRL_SIX_CURRENT_SAT;
+        }
+        out->current_a[j] = i;
+    }
+}
+
+static void step_coupled(mgi_ctrl_six *s, mgi_ctrl_six_out *out)
+{
+    const mgi_ctrl_six_params *p = &s->p;
+    mgi_real q[6], f[6], acc[6];
+    for (int k = 0; k < 6; k++) {
+        mgi_real qa = 0, fa = 0;
+        for (size_t c = 0; c < p->n_ch; c++) {
+            qa += s->cpinv[k][c] * s->y_good[c];
+            fa += s->cpinv[k][c] * s->acc_good[c];
+        }
+        q[k] = qa, f[k] = fa;
+    }
+    for (int k = 0; k < 6; k++) {
+        mgi_real g = k < 3 ? p->gravity_m_s2[k] : 0;
+        acc[k] = axis_law(s, (size_t)k, q[k], f[k], g, &out->flags);
+        out->pose_est[k] = q[k];
+    }
+    for (int i = 0; i < 6; i++) {
+        mgi_real w = 0;
+        for (int k = 0; k < 6; k++)
+            w += s->mass6[i][k] * acc[k];
+        out->wrench[i] = w;
+    }
+    for (size_t j = 0; j < p->n_mag; j++) {
+        mgi_real fj = 0, dh = 0;
+        for (int k = 0; k < 6; k++) {
+            fj += s->bpinv[j][k] * out->wrench[k];
+            dh += s->bcol[j][k] * q[k];
+        }
+        out->force_n[j] = fj;
+        out->gap_est_m[j] = p->mag_gap_m[j] - dh;
+    }
+}
+
+static void step_independent(mgi_ctrl_six *s, mgi_ctrl_six_out *out)
+{
+    const mgi_ctrl_six_params *p = &s->p;
+    mgi_real fa[MGI_CTRL_SIX_MAX_CH];
+    for (size_t c = 0; c < p->n_ch; c++) {
+        const mgi_real *d = p->ch_dir[c];
+        mgi_real g = d[0] * p->gravity_m_s2[0] + d[1] * p->gravity_m_s2[1] +
+                     d[2] * p->gravity_m_s2[2];
+        fa[c] = s->axis_mass[c] * axis_law(s, c, s->y_good[c], s->acc_good[c], g, &out->flags);
+    }
+    for (int k = 0; k < 6; k++)
+        out->pose_est[k] = out->wrench[k] = 0;
+    for (size_t j = 0; j < p->n_mag; j++) {
+        size_t c = (size_t)s->axis_of_mag[j];
+        mgi_real share = s->pair[j] >= 0 ? MGI_R(0.5) : 1;
+        out->force_n[j] = s->axis_sign[j] * share * fa[c];
+        out->gap_est_m[j] = p->mag_gap_m[j] - s->axis_sign[j] * s->y_good[c];
+    }
+}
+
+void mgi_ctrl_six_step(mgi_ctrl_six *s, const mgi_real *gap_m, const mgi_real *accel_m_s2,
+                       mgi_ctrl_six_out *out)
+{
+    out->flags = accept(s, gap_m, accel_m_s2);
+    if (s->p.mode == MGI_CTRL_SIX_COUPLED)
+        step_coupled(s, out);
+    else
+        step_independent(s, out);
+    s->primed = true;
+    preload(s, out->force_n, &out->flags);
+    invert(s, out);
+}
