@@ -1,0 +1,46 @@
+/* Sensors of the 6-DOF isolator: a triaxial relative gap sensor and a
+ * triaxial base accelerometer at each site (3 channels each per site).
+ *
+ * Each channel: truth -> first-order lag (tau) -> + bias + white noise
+ * (rms per sample, GSL gaussian, seeded) -> ADC quantisation (bits over
+ * +/- range/2, saturating). bits = 0 means no quantisation. Sampled at the
+ * controller rate. */
+#ifndef MGISO_SIX_SENSOR_H
+#define MGISO_SIX_SENSOR_H
+
+#include <gsl/gsl_rng.h>
+
+#include "mgiso/six_layout.h"
+#include "mgiso/status.h"
+
+typedef struct {
+    double tau_s;
+    double bias;      /* m or m/s^2 */
+    double noise_rms; /* per sample */
+    int bits;         /* 0: ideal ADC */
+    double range;     /* full scale, +/- range/2 */
+} mgi_six_channel_model;
+
+typedef struct {
+    mgi_six_channel_model gap, accel;
+} mgi_six_sensor_params;
+
+typedef struct {
+    mgi_six_sensor_params p;
+    size_t n_ch;
+    double alpha_gap, alpha_acc; /* lag update factors; 1 = no lag */
+    double gap_state[MGI_SIX_MAX_CHANNELS], acc_state[MGI_SIX_MAX_CHANNELS];
+    gsl_rng *rng;
+    int primed;
+} mgi_six_sensors;
+
+void mgi_six_sensor_params_ideal(mgi_six_sensor_params *p);
+/* Range checks (message names the setting) and allocation of the RNG. */
+mgi_status mgi_six_sensors_init(mgi_six_sensors *s, const mgi_six_sensor_params *p, size_t n_ch,
+                                double rate_hz, unsigned long seed, mgi_error *err);
+void mgi_six_sensors_free(mgi_six_sensors *s);
+/* One sample of every channel from the true values. */
+void mgi_six_sensors_sample(mgi_six_sensors *s, const double *gap_true, const double *acc_true,
+                            double *gap_out, double *acc_out);
+
+#endif

@@ -1,0 +1,384 @@
+/* The 6-DOF closed loop: plant, sensors, environment and controller. */
+#include "mgiso/six_sim.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "mgiso/units.h"
+
+mgi_status mgi_six_scenario_default(mgi_six_scenario *s, mgi_six_layout_kind k, mgi_error *err)
+{
+    memset(s, 0, sizeof *s);
+    mgi_six_geometry g;
+    mgi_six_geometry_default(&g);
+    mgi_status st = mgi_six_layout_make(k, &g, &s->layout, err);
+    if (st)
+        return st;
+    mgi_ctrl_six_params_default(&s->ctrl);
+    s->ctrl.gravity_m_s2[2] = -MGI_G0_M_S2;
+    mgi_six_sensor_params_ideal(&s->sensors);
+    mgi_six_env_spec_init(&s->env);
+    s->duration_s = 10.0;
+    s->substeps = 1;
+    s->seed = 1;
+    return MGI_OK;
+}
+
+void mgi_six_ctrl_geometry(const mgi_six_layout *l, mgi_ctrl_six_params *p)
+{
+    p->n_ch = 3 * l->n_sites;
+    p->n_mag = l->n_magnets;
+    for (size_t s = 0; s < l->n_sites; s++)
+        for (int a = 0; a < 3; a++)
+            for (int k = 0; k < 3; k++) {
+                p->ch_pos_m[3 * s + (size_t)a][k] = (mgi_real)l->site[s].pos_m[k];
+                p->ch_dir[3 * s + (size_t)a][k] = (mgi_real)l->site[s].axis[a][k];
+            }
+    for (size_t j = 0; j < l->n_magnets; j++) {
+        const mgi_six_magnet *m = &l->mag[j];
+        for (int k = 0; k < 3; k++) {
+            p->mag_pos_m[j][k] = (mgi_real)m->pos_m[k];
+            p->mag_dir[j][k] = (mgi_real)m->dir[k];
+        }
+        p->mag_gap_m[j] = (mgi_real)m->gap_m;
+        p->mag_kappa[j] = (mgi_real)m->kappa_n_m2_per_a2;
+        p->mag_imax_a[j] = (mgi_real)m->current_limit_a;
+    }
+    p->mass_kg = (mgi_real)l->mass_kg;
+    for (int i = 0; i < 3; i++)
+        for (int k = 0; k < 3; k++)
+            p->inertia_kg_m2[i][k] = (mgi_real)l->inertia_kg_m2[i][k];
+}
+
+static mgi_status ctrl_message(const mgi_ctrl_six *c, mgi_ctrl_status cs,
+                               const mgi_ctrl_six_params *p, mgi_error *err)
+{
+    int b = c->bad_index;
+    if (cs == MGI_CTRL_SINGULAR && b >= 0 && b < 6)
+        return mgi_error_set(err, MGI_EINVAL,
+                             "sensor geometry is singular: the %zu gap/accelerometer channels "
+                             "cannot observe DOF %s independently of the others (C^T C has no "
+                             "pivot there)", p->n_ch, mgi_six_dof_names[b]);
+    if (cs == MGI_CTRL_SINGULAR && b >= 6)
+        return mgi_error_set(err, MGI_EINVAL,
+                             "magnet layout is singular: no combination of the %zu magnets "
+                             "produces %s (B B^T has no pivot there)", p->n_mag,
+                             mgi_six_wrench_names[b - 6]);
+    if (cs == MGI_CTRL_ARGUMENT_ERROR && p->mode == MGI_CTRL_SIX_INDEPENDENT && b >= 0)
+        return mgi_error_set(err, MGI_EINVAL,
+                             "control.mode 'independent': magnet %d lies on no site sensor axis "
+                             "(independent axes need co-located, aligned magnets; use 'coupled')",
+                             b);
+    if (cs == MGI_CTRL_NANINF)
+        return mgi_error_set(err, MGI_EINVAL, "control: a parameter is NaN or infinite");
+    if (cs != MGI_CTRL_OK)
+        return mgi_error_set(err, MGI_EINVAL,
+                             "control: parameters out of range (0 < fn < rate/20, zeta > 0, "
+                             "0 <= integral_hz < fn, 0 < base_highpass_hz and deriv_hz < rate/2, "
+                             "bias_force_n >= 0)");
+    return MGI_OK;
+}
+
+mgi_status mgi_six_scenario_check(const mgi_six_scenario *s, mgi_error *err)
+{
+    double gdir[3];
+    mgi_six_gravity_support_dir(&s->env.gravity, gdir);
+    mgi_status st = mgi_six_layout_check(&s->layout, gdir, err);
+    if (st)
+        return st;
+    if (!(s->duration_s > 0.0 && s->duration_s <= 1e6))
+        return mgi_error_set(err, MGI_EINVAL, "duration_s = %g out of range (0 < t <= 1e6 s)",
+                             s->duration_s);
+    if (s->substeps < 1 || s->substeps > 64)
+        return mgi_error_set(err, MGI_EINVAL, "plant_substeps = %d out of range (1..64)",
+                             s->substeps);
+    double fmax = mgi_six_env_max_freq_hz(&s->env);
+    if (fmax >= 0.5 * (double)s->ctrl.rate_hz)
+        return mgi_error_set(err, MGI_EINVAL,
+                             "a base line at %g Hz is at or above half the controller rate (%g Hz)",
+                             fmax, 0.5 * (double)s->ctrl.rate_hz);
+    mgi_ctrl_six *c = malloc(sizeof *c);
+    if (!c)
+        return mgi_error_set(err, MGI_ENOMEM, "no memory for the controller");
+    mgi_ctrl_six_params p = s->ctrl;
+    mgi_six_ctrl_geometry(&s->layout, &p);
+    st = ctrl_message(c, mgi_ctrl_six_init(c, &p), &p, err);
+    free(c);
+    return st;
+}
+
+/* --- the loop ---------------------------------------------------------- */
+
+typedef struct {
+    const mgi_six_scenario *sc;
+    mgi_rigid6 plant;
+    mgi_rigid6_state x;
+    mgi_six_env env;
+    mgi_six_sensors sens;
+    mgi_ctrl_six ctrl;
+    mgi_ctrl_six_out out;
+    mgi_six_sample smp;
+    double cur[MGI_SIX_MAX_MAGNETS], cur_next[MGI_SIX_MAX_MAGNETS];
+    mgi_six_base_motion m0, m1;
+    mgi_rigid6_base b0, bh, b1;
+    bool in_contact[MGI_SIX_MAX_CHANNELS];
+    double g[3];
+    /* summary accumulators */
+    double sum_p2[6], sum_b2[6];
+    long n_rms;
+    bool lifted;
+} run_ctx;
+
+static void start_pose(run_ctx *r)
+{
+    const mgi_six_scenario *sc = r->sc;
+    mgi_rigid6_state_nominal(&r->b0, &r->x);
+    if (!sc->start_on_stops)
+        return;
+    double gn = sqrt(r->g[0] * r->g[0] + r->g[1] * r->g[1] + r->g[2] * r->g[2]);
+    if (gn <= 0.0)
+        return;
+    const mgi_six_layout *l = &sc->layout;
+    /* At rest on the stops: half stroke plus the static squeeze. */
+    double drop = 0.5 * l->stroke_m + l->mass_kg * gn / ((double)l->n_sites * l->stop_stiffness_n_m);
+    for (int k = 0; k < 3; k++)
+        r->x.r[k] += drop * r->g[k] / gn;
+}
+
+/* Accelerometer truth: specific force at each site along its axes. */
+static void accel_truth(const run_ctx *r, const mgi_six_base_motion *m, const mgi_rigid6_base *b,
+                        double *acc)
+{
+    const mgi_six_layout *l = &r->sc->layout;
+    for (size_t s = 0; s < l->n_sites; s++) {
+        double p[3], al[3], a[3];
+        for (int i = 0; i < 3; i++)
+            p[i] = b->rot[i][0] * l->site[s].pos_m[0] + b->rot[i][1] * l->site[s].pos_m[1] +
+                   b->rot[i][2] * l->site[s].pos_m[2];
+        const double *w = m->angacc_rad_s2;
+        al[0] = w[1] * p[2] - w[2] * p[1];
+        al[1] = w[2] * p[0] - w[0] * p[2];
+        al[2] = w[0] * p[1] - w[1] * p[0];
+        for (int i = 0; i < 3; i++)
+            a[i] = m->acc_m_s2[i] + al[i] - r->g[i];
+        for (int ax = 0; ax < 3; ax++) {
+            double v = 0.0;
+            for (int i = 0; i < 3; i++) {
+                double e = b->rot[i][0] * l->site[s].axis[ax][0] +
+                           b->rot[i][1] * l->site[s].axis[ax][1] +
+                           b->rot[i][2] * l->site[s].axis[ax][2];
+                v += e * a[i];
+            }
+            acc[3 * s + (size_t)ax] = v;
+        }
+    }
+}
+
+static void track_contacts(run_ctx *r, const double *disp, mgi_six_summary *sum, double t)
+{
+    const mgi_six_layout *l = &r->sc->layout;
+    double lim = 0.5 * l->stroke_m;
+    bool any = false;
+    for (size_t c = 0; c < 3 * l->n_sites; c++) {
+        double d = disp[c], pen = fabs(d) - lim;
+        bool now = pen > 0.0;
+        any |= now;
+        sum->max_penetration_m = fmax(sum->max_penetration_m, pen);
+        if (now && !r->in_contact[c]) {
+            sum->contact_events++;
+            if (r->lifted)
+                sum->touchdowns_after_liftoff++;
+            double up = -(l->site[c / 3].axis[c % 3][0] * r->g[0] +
+                          l->site[c / 3].axis[c % 3][1] * r->g[1] +
+                          l->site[c / 3].axis[c % 3][2] * r->g[2]);
+            if (up * d > 0.0) /* the payload went against gravity into the stop */
+                sum->upper_stop_contacts++;
+        }
+        r->in_contact[c] = now;
+        if (r->lifted)
+            sum->max_rel_disp_m = fmax(sum->max_rel_disp_m, fabs(d));
+    }
+    if (!r->lifted && !any) {
+        r->lifted = true;
+        sum->liftoff_time_s = t;
+    }
+}
+
+static void gap_stats(run_ctx *r, mgi_six_summary *sum, double t)
+{
+    const mgi_six_layout *l = &r->sc->layout;
+    double tol = 0.05 * 0.5 * l->stroke_m, worst = 0.0;
+    for (size_t j = 0; j < l->n_magnets; j++)
+        worst = fmax(worst, fabs(r->smp.gap_m[j] - l->mag[j].gap_m));
+    if (worst > tol || !r->lifted)
+        sum->settle_time_s = NAN;
+    else if (isnan(sum->settle_time_s))
+        sum->settle_time_s = t;
+    if (t >= 0.9 * r->sc->duration_s)
+        sum->max_gap_error_m = fmax(sum->max_gap_error_m, worst);
+}
+
+static void record(run_ctx *r, const double *v_old, const double *w_old, double dt, double t)
+{
+    mgi_six_sample *s = &r->smp;
+    double rot[3][3], ww[3];
+    mgi_quat_to_rot(r->x.q, rot);
+    for (int i = 0; i < 3; i++)
+        ww[i] = rot[i][0] * r->x.w[0] + rot[i][1] * r->x.w[1] + rot[i][2] * r->x.w[2];
+    s->t_s = t;
+    mgi_rigid6_pose(&r->x, s->payload);
+    for (int k = 0; k < 3; k++) {
+        s->payload_acc[k] = (r->x.v[k] - v_old[k]) / dt;
+        s->payload_acc[3 + k] = (ww[k] - w_old[k]) / dt;
+        s->base[k] = r->m0.pos_m[k];
+        s->base[3 + k] = r->m0.rot_rad[k];
+        s->base_acc[k] = r->m0.acc_m_s2[k];
+        s->base_acc[3 + k] = r->m0.angacc_rad_s2[k];
+    }
+    mgi_rigid6_gaps(&r->plant, &r->x, &r->b0, s->gap_m);
+    s->n_mag = r->sc->layout.n_magnets;
+    for (size_t j = 0; j < s->n_mag; j++) {
+        s->current_a[j] = r->cur[j];
+        double h = fmax(s->gap_m[j], r->plant.min_gap_m);
+        s->force_n[j] = r->sc->layout.mag[j].kappa_n_m2_per_a2 * r->cur[j] * r->cur[j] / (h * h);
+    }
+}
+
+static void world_angvel(const mgi_rigid6_state *x, double ww[3])
+{
+    double rot[3][3];
+    mgi_quat_to_rot(x->q, rot);
+    for (int i = 0; i < 3; i++)
+        ww[i] = rot[i][0] * x->w[0] + rot[i][1] * x->w[1] + rot[i][2] * x->w[2];
+}
+
+/* The plant over one controller period, substeps RK4 steps. */
+static void advance_plant(run_ctx *r, double h)
+{
+    for (int k = 0; k < r->sc->substeps; k++) {
+        mgi_six_env_eval(&r->env, 1, &r->m1);
+        mgi_rigid6_base_prepare(&r->m1, &r->bh);
+        mgi_six_env_eval(&r->env, 2, &r->m1);
+        mgi_rigid6_base_prepare(&r->m1, &r->b1);
+        mgi_rigid6_rk4(&r->plant, &r->x, &r->b0, &r->bh, &r->b1, r->cur, r->g, h);
+        mgi_six_env_advance(&r->env);
+        r->m0 = r->m1;
+        r->b0 = r->b1;
+    }
+}
+
+static void control(run_ctx *r, double *disp)
+{
+    const mgi_six_scenario *sc = r->sc;
+    size_t nch = 3 * sc->layout.n_sites, nm = sc->layout.n_magnets;
+    double acc[MGI_SIX_MAX_CHANNELS], yg[MGI_SIX_MAX_CHANNELS], ya[MGI_SIX_MAX_CHANNELS];
+    mgi_real gin[MGI_SIX_MAX_CHANNELS], ain[MGI_SIX_MAX_CHANNELS];
+    accel_truth(r, &r->m0, &r->b0, acc);
+    mgi_six_sensors_sample(&r->sens, disp, acc, yg, ya);
+    for (size_t c = 0; c < nch; c++)
+        gin[c] = (mgi_real)yg[c], ain[c] = (mgi_real)ya[c];
+    mgi_ctrl_six_step(&r->ctrl, gin, ain, &r->out);
+    r->smp.flags = r->out.flags;
+    for (size_t j = 0; j < nm; j++) {
+        double i = (double)r->out.current_a[j];
+        if (sc->compute_delay)
+            r->cur[j] = r->cur_next[j], r->cur_next[j] = i;
+        else
+            r->cur[j] = i;
+    }
+}
+
+static void rms_accumulate(run_ctx *r, double t)
+{
+    if (t < 0.5 * r->sc->duration_s)
+        return;
+    for (int k = 0; k < 6; k++) {
+        r->sum_p2[k] += r->smp.payload_acc[k] * r->smp.payload_acc[k];
+        r->sum_b2[k] += r->smp.base_acc[k] * r->smp.base_acc[k];
+    }
+    r->n_rms++;
+}
+
+static void summary_init(const mgi_six_scenario *sc, mgi_six_summary *sum)
+{
+    memset(sum, 0, sizeof *sum);
+    sum->duration_s = sc->duration_s;
+    sum->rate_hz = (double)sc->ctrl.rate_hz;
+    sum->liftoff_time_s = NAN;
+    sum->settle_time_s = NAN;
+    sum->stroke_limit_m = 0.5 * sc->layout.stroke_m;
+}
+
+static mgi_status setup(run_ctx *r, const mgi_six_scenario *sc, mgi_error *err)
+{
+    mgi_status st = mgi_six_scenario_check(sc, err);
+    if (st)
+        return st;
+    r->sc = sc;
+    if ((st = mgi_rigid6_init(&r->plant, &sc->layout, sc->umb_k, sc->umb_c, err)))
+        return st;
+    double dt = 1.0 / (double)sc->ctrl.rate_hz;
+    mgi_six_env_start(&r->env, &sc->env, dt / sc->substeps);
+    mgi_six_env_eval(&r->env, 0, &r->m0);
+    mgi_rigid6_base_prepare(&r->m0, &r->b0);
+    mgi_six_gravity_at(&sc->env.gravity, 0.0, r->g);
+    start_pose(r);
+    mgi_ctrl_six_params p = sc->ctrl;
+    mgi_six_ctrl_geometry(&sc->layout, &p);
+    mgi_ctrl_six_init(&r->ctrl, &p); /* checked above */
+    return mgi_six_sensors_init(&r->sens, &sc->sensors, 3 * sc->layout.n_sites,
+                                (double)sc->ctrl.rate_hz, sc->seed, err);
+}
+
+mgi_status mgi_six_run(const mgi_six_scenario *sc, size_t decimate, mgi_six_sample_fn cb,
+                       void *ctx, mgi_six_summary *sum, mgi_error *err)
+{
+    run_ctx *r = calloc(1, sizeof *r);
+    if (!r)
+        return mgi_error_set(err, MGI_ENOMEM, "no memory for the 6-DOF run");
+    summary_init(sc, sum);
+    mgi_status st = setup(r, sc, err);
+    if (st)
+        goto done;
+    double dt = 1.0 / (double)sc->ctrl.rate_hz, h = dt / sc->substeps;
+    long n = lround(sc->duration_s / dt);
+    double disp[MGI_SIX_MAX_CHANNELS];
+    r->lifted = !sc->start_on_stops;
+    if (r->lifted)
+        sum->liftoff_time_s = 0.0;
+    for (long i = 0; i < n; i++) {
+        double t = (double)i * dt, v_old[3], w_old[3];
+        mgi_six_gravity_at(&sc->env.gravity, t, r->g);
+        mgi_rigid6_site_disp(&r->plant, &r->x, &r->b0, disp);
+        track_contacts(r, disp, sum, t);
+        control(r, disp);
+        memcpy(v_old, r->x.v, sizeof v_old);
+        world_angvel(&r->x, w_old);
+        advance_plant(r, h);
+        record(r, v_old, w_old, dt, t + dt);
+        gap_stats(r, sum, t + dt);
+        rms_accumulate(r, t + dt);
+        double qn = sqrt(r->x.q[0] * r->x.q[0] + r->x.q[1] * r->x.q[1] + r->x.q[2] * r->x.q[2] +
+                         r->x.q[3] * r->x.q[3]);
+        sum->max_quat_norm_error = fmax(sum->max_quat_norm_error, fabs(qn - 1.0));
+        for (size_t j = 0; j < sc->layout.n_magnets; j++)
+            sum->max_current_a = fmax(sum->max_current_a, r->cur[j]);
+        if (r->out.flags & MGI_CTRL_SIX_FAULT_INPUT)
+            sum->faults++;
+        if (!isfinite(r->x.r[0] + r->x.r[1] + r->x.r[2] + r->x.q[0])) {
+            st = mgi_error_set(err, MGI_ENUMERIC, "6-DOF state became non-finite at t = %g s", t);
+            goto done;
+        }
+        if (cb && decimate > 0 && (size_t)i % decimate == 0)
+            cb(ctx, &r->smp);
+    }
+    for (int k = 0; k < 6; k++) {
+        sum->payload_rms[k] = r->n_rms ? sqrt(r->sum_p2[k] / (double)r->n_rms) : 0.0;
+        sum->base_rms[k] = r->n_rms ? sqrt(r->sum_b2[k] / (double)r->n_rms) : 0.0;
+    }
+done:
+    mgi_six_sensors_free(&r->sens);
+    free(r);
+    return st;
+}
