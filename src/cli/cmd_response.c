@@ -1,6 +1,469 @@
+/* mgiso response: transmissibility, mobility and mobility effectiveness of
+ * the 1-DOF isolators of TP-2984, as CSV, JSON or a plot. */
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
 #include "cli/cli.h"
+#include "mgiso/config.h"
+#include "mgiso/json.h"
+#include "mgiso/magnet.h"
+#include "mgiso/models.h"
+#include "mgiso/plot.h"
+#include "mgiso/units.h"
+
+#define MAX_LIST 32
+#define MAX_POINTS 10000000L
+
+static const char *cmd = "response";
+
+typedef struct {
+    mgi_model_kind model;
+    mgi_quantity quantity;
+    mgi_model_params p;
+    double zeta[MAX_LIST], beta[MAX_LIST];
+    size_t n_zeta, n_beta;
+    double f_min_hz, f_max_hz; /* NAN = default from fn */
+    long points;
+    int format; /* 0 csv, 1 json */
+    const char *plot;
+    /* A rated point given piecewise sets kappa once all three are known. */
+    double rated_force_n, rated_current_a, rated_gap_m;
+} request;
+
+enum {
+    O_MODEL = 256, O_QTY, O_FN, O_ZETA, O_ZETA_P, O_BETA, O_MASS, O_FMIN, O_FMAX, O_POINTS,
+    O_FORMAT, O_PLOT, O_CONFIG, O_FF_E, O_FF_HP, O_KAPPA, O_RF, O_RI, O_RG, O_IB, O_GAP, O_KP,
+    O_TAU1, O_KG, O_KR, O_TAU2, O_KA, O_HELP
+};
+
+static const struct option opts[] = {
+    { "model", required_argument, 0, O_MODEL },
+    { "quantity", required_argument, 0, O_QTY },
+    { "fn", required_argument, 0, O_FN },
+    { "zeta", required_argument, 0, O_ZETA },
+    { "zeta-passive", required_argument, 0, O_ZETA_P },
+    { "beta", required_argument, 0, O_BETA },
+    { "mass", required_argument, 0, O_MASS },
+    { "f-min", required_argument, 0, O_FMIN },
+    { "f-max", required_argument, 0, O_FMAX },
+    { "points", required_argument, 0, O_POINTS },
+    { "format", required_argument, 0, O_FORMAT },
+    { "plot", required_argument, 0, O_PLOT },
+    { "config", required_argument, 0, O_CONFIG },
+    { "ff-scale-error", required_argument, 0, O_FF_E },
+    { "ff-highpass-hz", required_argument, 0, O_FF_HP },
+    { "kappa", required_argument, 0, O_KAPPA },
+    { "rated-force", required_argument, 0, O_RF },
+    { "rated-current", required_argument, 0, O_RI },
+    { "rated-gap", required_argument, 0, O_RG },
+    { "bias-current", required_argument, 0, O_IB },
+    { "gap", required_argument, 0, O_GAP },
+    { "kp", required_argument, 0, O_KP },
+    { "tau1", required_argument, 0, O_TAU1 },
+    { "kg", required_argument, 0, O_KG },
+    { "kr", required_argument, 0, O_KR },
+    { "tau2", required_argument, 0, O_TAU2 },
+    { "ka", required_argument, 0, O_KA },
+    { "help", no_argument, 0, O_HELP },
+    { 0, 0, 0, 0 }
+};
+
+static void help(void)
+{
+    puts("usage: mgiso response --model M [--quantity transmissibility|mobility|effectiveness]\n"
+         "         [--fn HZ] [--zeta LIST] [--zeta-passive Z] [--beta LIST] [--mass KG]\n"
+         "         [--f-min HZ] [--f-max HZ] [--points N] [--format csv|json]\n"
+         "         [--plot FILE.png|FILE.svg] [--config FILE]\n\n"
+         "Models: passive, relative, relative-magnet, inertial-velocity,\n"
+         "        inertial-acceleration, inertial-acceleration-velocity, feedforward\n\n"
+         "  --fn HZ            natural frequency (default 1)\n"
+         "  --zeta LIST        active damping ratios, comma-separated (default 0.1)\n"
+         "  --zeta-passive Z   damping ratio of the passive reference (default 0.05)\n"
+         "  --beta LIST        acceleration feedback G_a/m (default 0)\n"
+         "  --mass KG          payload mass (default 1); mobility is in m/N\n"
+         "  --f-min, --f-max   frequency range in Hz (default 0.01*fn to 100*fn)\n"
+         "  --points N         log-spaced points, 2 to 10000000 (default 400)\n"
+         "feedforward (eq. 19):\n"
+         "  --ff-scale-error E base accelerometer scale-factor error (default 0)\n"
+         "  --ff-highpass-hz H corner of the drift-removing high-pass (default 0 = ideal)\n"
+         "relative-magnet (appendix B; defaults in docs/theory.md):\n"
+         "  --kappa K | --rated-force N --rated-current A --rated-gap M\n"
+         "  --bias-current A --gap M --kp V/m --tau1 S --kg G --kr G --tau2 S --ka A/V\n"
+         "  --config FILE      libconfig file with the same settings (flags override)\n\n"
+         "CSV on stdout: freq_hz,ratio,zeta,beta,magnitude,phase_deg");
+}
+
+/* --- config file ---------------------------------------------------------- */
+
+static mgi_status load_config(const char *path, request *r, mgi_error *err)
+{
+    static const char *const top[] = { "model", "quantity", "fn_hz", "zeta", "zeta_passive",
+                                       "beta", "mass_kg", "f_min_hz", "f_max_hz", "points",
+                                       "ff_scale_error", "ff_highpass_hz", "magnet", "loop",
+                                       NULL };
+    static const char *const mag[] = { "kappa_n_m2_per_a2", "rated_force_n", "rated_current_a",
+                                       "rated_gap_m", "bias_current_a", "gap_m", NULL };
+    static const char *const loop[] = { "kp_v_per_m", "tau1_s", "kg", "kr", "tau2_s",
+                                        "ka_a_per_v", NULL };
+    static const char *model_names[MGI_MODEL_COUNT + 1], *qty_names[MGI_QTY_COUNT + 1];
+    for (int k = 0; k < MGI_MODEL_COUNT; k++)
+        model_names[k] = mgi_model_name((mgi_model_kind)k);
+    for (int q = 0; q < MGI_QTY_COUNT; q++)
+        qty_names[q] = mgi_quantity_name((mgi_quantity)q);
+
+    mgi_cfg c;
+    mgi_status st = mgi_cfg_open(&c, path, err);
+    if (st)
+        return st;
+    const config_setting_t *root = mgi_cfg_root(&c), *gm = NULL, *gl = NULL;
+    mgi_magnet_loop *m = &r->p.magnet;
+    int model = (int)r->model, qty = (int)r->quantity;
+    double points = (double)r->points;
+    const mgi_range pos = MGI_RANGE_POSITIVE("> 0"), nonneg = MGI_RANGE_NONNEG(">= 0");
+    if ((st = mgi_cfg_check_known(&c, root, top, err)) ||
+        (st = mgi_cfg_choice(&c, root, "model", model_names, false, &model, err)) ||
+        (st = mgi_cfg_choice(&c, root, "quantity", qty_names, false, &qty, err)) ||
+        (st = mgi_cfg_number(&c, root, "fn_hz", MGI_RANGE_POSITIVE("> 0 Hz"), false, &r->p.fn_hz, err)) ||
+        (st = mgi_cfg_number_list(&c, root, "zeta", nonneg, false, r->zeta, MAX_LIST, &r->n_zeta, err)) ||
+        (st = mgi_cfg_number(&c, root, "zeta_passive", nonneg, false, &r->p.zeta_passive, err)) ||
+        (st = mgi_cfg_number_list(&c, root, "beta", nonneg, false, r->beta, MAX_LIST, &r->n_beta, err)) ||
+        (st = mgi_cfg_number(&c, root, "mass_kg", MGI_RANGE_POSITIVE("> 0 kg"), false, &r->p.mass_kg, err)) ||
+        (st = mgi_cfg_number(&c, root, "f_min_hz", MGI_RANGE_POSITIVE("> 0 Hz"), false, &r->f_min_hz, err)) ||
+        (st = mgi_cfg_number(&c, root, "f_max_hz", MGI_RANGE_POSITIVE("> 0 Hz"), false, &r->f_max_hz, err)) ||
+        (st = mgi_cfg_number(&c, root, "points", MGI_RANGE_CLOSED(2, MAX_POINTS, "2 to 10000000"), false, &points, err)) ||
+        (st = mgi_cfg_number(&c, root, "ff_scale_error", ((mgi_range){ -1, 1, true, true, "-1 < E < 1" }), false, &r->p.ff_scale_error, err)) ||
+        (st = mgi_cfg_number(&c, root, "ff_highpass_hz", MGI_RANGE_NONNEG(">= 0 Hz"), false, &r->p.ff_highpass_hz, err)) ||
+        (st = mgi_cfg_group(&c, root, "magnet", false, &gm, err)) ||
+        (st = mgi_cfg_group(&c, root, "loop", false, &gl, err)) ||
+        (st = mgi_cfg_check_known(&c, gm, mag, err)) ||
+        (st = mgi_cfg_check_known(&c, gl, loop, err)) ||
+        (st = mgi_cfg_number(&c, gm, "kappa_n_m2_per_a2", pos, false, &m->kappa_n_m2_per_a2, err)) ||
+        (st = mgi_cfg_number(&c, gm, "rated_force_n", pos, false, &r->rated_force_n, err)) ||
+        (st = mgi_cfg_number(&c, gm, "rated_current_a", pos, false, &r->rated_current_a, err)) ||
+        (st = mgi_cfg_number(&c, gm, "rated_gap_m", pos, false, &r->rated_gap_m, err)) ||
+        (st = mgi_cfg_number(&c, gm, "bias_current_a", pos, false, &m->bias_current_a, err)) ||
+        (st = mgi_cfg_number(&c, gm, "gap_m", pos, false, &m->gap_m, err)) ||
+        (st = mgi_cfg_number(&c, gl, "kp_v_per_m", pos, false, &m->kp_v_per_m, err)) ||
+        (st = mgi_cfg_number(&c, gl, "tau1_s", nonneg, false, &m->tau1_s, err)) ||
+        (st = mgi_cfg_number(&c, gl, "kg", pos, false, &m->kg_v_per_v, err)) ||
+        (st = mgi_cfg_number(&c, gl, "kr", nonneg, false, &m->kr_v_per_v, err)) ||
+        (st = mgi_cfg_number(&c, gl, "tau2_s", nonneg, false, &m->tau2_s, err)) ||
+        (st = mgi_cfg_number(&c, gl, "ka_a_per_v", pos, false, &m->ka_a_per_v, err)))
+        goto out;
+    if (points != floor(points)) {
+        st = mgi_cfg_fail(&c, config_setting_get_member(root, "points"), err,
+                          "= %g: not an integer (accepted: 2 to 10000000)", points);
+        goto out;
+    }
+    r->model = (mgi_model_kind)model;
+    r->quantity = (mgi_quantity)qty;
+    r->points = (long)points;
+out:
+    mgi_cfg_close(&c);
+    return st;
+}
+
+/* --- flags ---------------------------------------------------------------- */
+
+static bool apply_flag(request *r, int c, const char *v)
+{
+    static const char *const formats[] = { "csv", "json", NULL };
+    static const char *model_names[MGI_MODEL_COUNT + 1], *qty_names[MGI_QTY_COUNT + 1];
+    for (int k = 0; k < MGI_MODEL_COUNT; k++)
+        model_names[k] = mgi_model_name((mgi_model_kind)k);
+    for (int q = 0; q < MGI_QTY_COUNT; q++)
+        qty_names[q] = mgi_quantity_name((mgi_quantity)q);
+    const mgi_range pos = MGI_RANGE_POSITIVE("> 0"), nonneg = MGI_RANGE_NONNEG(">= 0");
+    mgi_magnet_loop *m = &r->p.magnet;
+    int i;
+    switch (c) {
+    case O_MODEL:
+        if (!mgi_cli_choice(cmd, "--model", v, model_names, &i))
+            return false;
+        r->model = (mgi_model_kind)i;
+        return true;
+    case O_QTY:
+        if (!mgi_cli_choice(cmd, "--quantity", v, qty_names, &i))
+            return false;
+        r->quantity = (mgi_quantity)i;
+        return true;
+    case O_FORMAT: return mgi_cli_choice(cmd, "--format", v, formats, &r->format);
+    case O_FN: return mgi_cli_double(cmd, "--fn", v, MGI_RANGE_POSITIVE("> 0 Hz"), &r->p.fn_hz);
+    case O_ZETA: return mgi_cli_double_list(cmd, "--zeta", v, MGI_RANGE_NONNEG(">= 0"), r->zeta, MAX_LIST, &r->n_zeta);
+    case O_ZETA_P: return mgi_cli_double(cmd, "--zeta-passive", v, MGI_RANGE_NONNEG(">= 0"), &r->p.zeta_passive);
+    case O_BETA: return mgi_cli_double_list(cmd, "--beta", v, MGI_RANGE_NONNEG(">= 0"), r->beta, MAX_LIST, &r->n_beta);
+    case O_MASS: return mgi_cli_double(cmd, "--mass", v, MGI_RANGE_POSITIVE("> 0 kg"), &r->p.mass_kg);
+    case O_FMIN: return mgi_cli_double(cmd, "--f-min", v, MGI_RANGE_POSITIVE("> 0 Hz"), &r->f_min_hz);
+    case O_FMAX: return mgi_cli_double(cmd, "--f-max", v, MGI_RANGE_POSITIVE("> 0 Hz"), &r->f_max_hz);
+    case O_POINTS: return mgi_cli_long(cmd, "--points", v, 2, MAX_POINTS, &r->points);
+    case O_PLOT:
+        r->plot = v;
+        return mgi_cli_plot_path(cmd, "--plot", v);
+    case O_FF_E: return mgi_cli_double(cmd, "--ff-scale-error", v, ((mgi_range){ -1, 1, true, true, "-1 < E < 1" }), &r->p.ff_scale_error);
+    case O_FF_HP: return mgi_cli_double(cmd, "--ff-highpass-hz", v, MGI_RANGE_NONNEG(">= 0 Hz"), &r->p.ff_highpass_hz);
+    case O_KAPPA: return mgi_cli_double(cmd, "--kappa", v, MGI_RANGE_POSITIVE("> 0 N m^2/A^2"), &m->kappa_n_m2_per_a2);
+    case O_RF: return mgi_cli_double(cmd, "--rated-force", v, MGI_RANGE_POSITIVE("> 0 N"), &r->rated_force_n);
+    case O_RI: return mgi_cli_double(cmd, "--rated-current", v, MGI_RANGE_POSITIVE("> 0 A"), &r->rated_current_a);
+    case O_RG: return mgi_cli_double(cmd, "--rated-gap", v, MGI_RANGE_POSITIVE("> 0 m"), &r->rated_gap_m);
+    case O_IB: return mgi_cli_double(cmd, "--bias-current", v, MGI_RANGE_POSITIVE("> 0 A"), &m->bias_current_a);
+    case O_GAP: return mgi_cli_double(cmd, "--gap", v, MGI_RANGE_POSITIVE("> 0 m"), &m->gap_m);
+    case O_KP: return mgi_cli_double(cmd, "--kp", v, pos, &m->kp_v_per_m);
+    case O_TAU1: return mgi_cli_double(cmd, "--tau1", v, nonneg, &m->tau1_s);
+    case O_KG: return mgi_cli_double(cmd, "--kg", v, pos, &m->kg_v_per_v);
+    case O_KR: return mgi_cli_double(cmd, "--kr", v, nonneg, &m->kr_v_per_v);
+    case O_TAU2: return mgi_cli_double(cmd, "--tau2", v, nonneg, &m->tau2_s);
+    case O_KA: return mgi_cli_double(cmd, "--ka", v, pos, &m->ka_a_per_v);
+    default: return true;
+    }
+}
+
+/* Returns -1 to go on, otherwise the exit code. */
+static int parse(int argc, char **argv, request *r)
+{
+    const char *config = NULL;
+    int c;
+    /* Pass 1: --help and --config, so that flags override the file. */
+    optind = 0;
+    opterr = 0;
+    while ((c = getopt_long(argc, argv, ":", opts, NULL)) != -1) {
+        if (c == O_HELP) {
+            help();
+            return MGI_EXIT_OK;
+        }
+        if (c == '?' || c == ':')
+            return mgi_cli_bad_option(cmd, c, argv);
+        if (c == O_CONFIG)
+            config = optarg;
+    }
+    if (optind < argc)
+        return mgi_cli_fail(cmd, "unexpected argument '%s' (see 'mgiso response --help')",
+                            argv[optind]);
+    mgi_error err;
+    if (config && load_config(config, r, &err))
+        return mgi_cli_fail(cmd, "%s", err.msg);
+    optind = 0;
+    bool have_model = config != NULL;
+    while ((c = getopt_long(argc, argv, ":", opts, NULL)) != -1) {
+        have_model = have_model || c == O_MODEL;
+        if (!apply_flag(r, c, optarg))
+            return MGI_EXIT_USAGE;
+    }
+    if (!have_model)
+        return mgi_cli_fail(cmd, "--model is required (see 'mgiso response --help')");
+    return -1;
+}
+
+/* The rated point, when given, defines kappa (eq. B4). */
+static bool resolve_magnet(request *r)
+{
+    int given = !isnan(r->rated_force_n) + !isnan(r->rated_current_a) + !isnan(r->rated_gap_m);
+    if (given == 0)
+        return true;
+    if (given != 3) {
+        mgi_cli_fail(cmd, "--rated-force, --rated-current and --rated-gap go together "
+                          "(all three > 0, or none)");
+        return false;
+    }
+    mgi_magnet mg;
+    mgi_error err;
+    if (mgi_magnet_from_rated(r->rated_force_n, r->rated_current_a, r->rated_gap_m, &mg, &err)) {
+        mgi_cli_fail(cmd, "%s", err.msg);
+        return false;
+    }
+    r->p.magnet.kappa_n_m2_per_a2 = mg.kappa_n_m2_per_a2;
+    return true;
+}
+
+/* --- output --------------------------------------------------------------- */
+
+typedef struct {
+    double zeta, beta;
+    mgi_tf tf;
+    double *mag, *phase;
+} curve;
+
+static void label_curve(const request *r, const curve *cv, char *buf, size_t n)
+{
+    if (mgi_model_uses_zeta(r->model) && mgi_model_uses_beta(r->model))
+        snprintf(buf, n, "zeta=%g, beta=%g", cv->zeta, cv->beta);
+    else if (mgi_model_uses_beta(r->model))
+        snprintf(buf, n, "beta=%g", cv->beta);
+    else if (mgi_model_uses_zeta(r->model))
+        snprintf(buf, n, "zeta=%g", cv->zeta);
+    else
+        snprintf(buf, n, "%s", mgi_model_name(r->model));
+}
+
+static mgi_status write_plot(const request *r, const curve *cv, size_t nc, const double *ratio,
+                             size_t n, mgi_error *err)
+{
+    mgi_plot_series s[MAX_LIST * MAX_LIST];
+    char labels[MAX_LIST * MAX_LIST][48];
+    for (size_t k = 0; k < nc; k++) {
+        label_curve(r, &cv[k], labels[k], sizeof labels[k]);
+        s[k] = (mgi_plot_series){ ratio, cv[k].mag, n, labels[k], 0 };
+    }
+    char title[128];
+    snprintf(title, sizeof title, "%s: %s", mgi_model_name(r->model),
+             mgi_quantity_name(r->quantity));
+    mgi_plot_axes ax = { 0 };
+    ax.title = title;
+    ax.xlabel = "frequency ratio f/fn";
+    ax.ylabel = r->quantity == MGI_QTY_MOBILITY ? "mobility |X/F| (m/N)"
+                : r->quantity == MGI_QTY_EFFECTIVENESS ? "mobility effectiveness |Xf|"
+                                                       : "transmissibility |X/U|";
+    ax.logx = ax.logy = true;
+    return mgi_plot_lines(r->plot, &ax, s, nc, err);
+}
+
+static void write_csv(const curve *cv, size_t nc, const double *f, const double *ratio, size_t n)
+{
+    puts("freq_hz,ratio,zeta,beta,magnitude,phase_deg");
+    for (size_t k = 0; k < nc; k++)
+        for (size_t i = 0; i < n; i++)
+            printf("%.12g,%.12g,%.12g,%.12g,%.12g,%.12g\n", f[i], ratio[i], cv[k].zeta, cv[k].beta,
+                   cv[k].mag[i], cv[k].phase[i]);
+}
+
+static void json_array(mgi_json *j, const char *key, const double *v, size_t n)
+{
+    mgi_json_key(j, key);
+    mgi_json_begin_array(j);
+    for (size_t i = 0; i < n; i++)
+        mgi_json_number(j, v[i]);
+    mgi_json_end_array(j);
+}
+
+static void write_json(const request *r, double fn, const curve *cv, size_t nc, const double *f,
+                       const double *ratio, size_t n)
+{
+    mgi_json j;
+    mgi_json_init(&j, stdout, 0);
+    mgi_json_begin_object(&j);
+    mgi_json_kv_string(&j, "model", mgi_model_name(r->model));
+    mgi_json_kv_string(&j, "quantity", mgi_quantity_name(r->quantity));
+    mgi_json_kv_number(&j, "fn_hz", fn);
+    mgi_json_kv_number(&j, "zeta_passive", r->p.zeta_passive);
+    mgi_json_kv_number(&j, "mass_kg", r->p.mass_kg);
+    mgi_json_key(&j, "curves");
+    mgi_json_begin_array(&j);
+    for (size_t k = 0; k < nc; k++) {
+        mgi_json_begin_object(&j);
+        mgi_json_kv_number(&j, "zeta", cv[k].zeta);
+        mgi_json_kv_number(&j, "beta", cv[k].beta);
+        json_array(&j, "freq_hz", f, n);
+        json_array(&j, "ratio", ratio, n);
+        json_array(&j, "magnitude", cv[k].mag, n);
+        json_array(&j, "phase_deg", cv[k].phase, n);
+        mgi_json_end_object(&j);
+    }
+    mgi_json_end_array(&j);
+    mgi_json_end_object(&j);
+    mgi_json_finish(&j);
+}
+
+/* --- main ----------------------------------------------------------------- */
+
+static size_t build_curves(request *r, curve *cv, int *rc)
+{
+    /* Parameters a model does not use collapse to a single 0. */
+    size_t nz = mgi_model_uses_zeta(r->model) ? r->n_zeta : 1;
+    size_t nb = mgi_model_uses_beta(r->model) ? r->n_beta : 1;
+    size_t nc = 0;
+    for (size_t a = 0; a < nz; a++)
+        for (size_t b = 0; b < nb; b++) {
+            curve *k = &cv[nc++];
+            k->zeta = mgi_model_uses_zeta(r->model) ? r->zeta[a] : 0.0;
+            k->beta = mgi_model_uses_beta(r->model) ? r->beta[b] : 0.0;
+            mgi_model_params p = r->p;
+            p.zeta = k->zeta;
+            p.beta = k->beta;
+            mgi_error err;
+            mgi_status st = mgi_model_tf(r->model, r->quantity, &p, &k->tf, &err);
+            if (st) {
+                *rc = mgi_cli_fail(cmd, "%s", err.msg);
+                return 0;
+            }
+        }
+    return nc;
+}
+
 int mgi_cmd_response(int argc, char **argv)
 {
-    (void)argc; (void)argv;
-    return mgi_cli_runtime("response", "not implemented yet");
+    request r;
+    memset(&r, 0, sizeof r);
+    r.model = MGI_MODEL_PASSIVE;
+    r.quantity = MGI_QTY_TRANSMISSIBILITY;
+    mgi_model_params_default(&r.p);
+    r.zeta[0] = r.p.zeta;
+    r.n_zeta = 1;
+    r.beta[0] = r.p.beta;
+    r.n_beta = 1;
+    r.f_min_hz = r.f_max_hz = NAN;
+    r.rated_force_n = r.rated_current_a = r.rated_gap_m = NAN;
+    r.points = 400;
+
+    int rc = parse(argc, argv, &r);
+    if (rc >= 0)
+        return rc;
+    if (!resolve_magnet(&r))
+        return MGI_EXIT_USAGE;
+
+    static curve cv[MAX_LIST * MAX_LIST];
+    rc = MGI_EXIT_USAGE;
+    size_t nc = build_curves(&r, cv, &rc);
+    if (nc == 0)
+        return rc;
+    const double fn = mgi_model_fn_hz(r.model, &r.p);
+    const double f0 = isnan(r.f_min_hz) ? 0.01 * fn : r.f_min_hz;
+    const double f1 = isnan(r.f_max_hz) ? 100.0 * fn : r.f_max_hz;
+    if (!(f0 < f1))
+        return mgi_cli_fail(cmd, "--f-min %g must be below --f-max %g (accepted: 0 < f-min < f-max)",
+                            f0, f1);
+
+    const size_t n = (size_t)r.points;
+    double *f = malloc(n * sizeof *f), *w = malloc(n * sizeof *w), *ratio = malloc(n * sizeof *ratio);
+    bool ok = f && w && ratio;
+    for (size_t k = 0; k < nc && ok; k++) {
+        cv[k].mag = malloc(n * sizeof(double));
+        cv[k].phase = malloc(n * sizeof(double));
+        ok = cv[k].mag && cv[k].phase;
+    }
+    if (!ok) {
+        rc = mgi_cli_runtime(cmd, "out of memory for %zu points x %zu curves", n, nc);
+        goto out;
+    }
+    mgi_logspace(f0, f1, n, f);
+    for (size_t i = 0; i < n; i++) {
+        w[i] = MGI_TWO_PI * f[i];
+        ratio[i] = f[i] / fn;
+    }
+    for (size_t k = 0; k < nc; k++)
+        mgi_tf_freqresp(&cv[k].tf, w, n, cv[k].mag, cv[k].phase);
+
+    if (r.plot) {
+        mgi_error err;
+        if (write_plot(&r, cv, nc, ratio, n, &err)) {
+            rc = mgi_cli_runtime(cmd, "%s", err.msg);
+            goto out;
+        }
+    }
+    if (r.format == 1)
+        write_json(&r, fn, cv, nc, f, ratio, n);
+    else
+        write_csv(cv, nc, f, ratio, n);
+    rc = fflush(stdout) == 0 ? MGI_EXIT_OK : mgi_cli_runtime(cmd, "cannot write to stdout");
+out:
+    for (size_t k = 0; k < nc; k++) {
+        free(cv[k].mag);
+        free(cv[k].phase);
+        cv[k].mag = cv[k].phase = NULL;
+    }
+    free(f);
+    free(w);
+    free(ratio);
+    return rc;
 }
