@@ -140,18 +140,18 @@ static mgi_status load_config(const char *path, request *r, mgi_error *err)
         (st = mgi_cfg_group(&c, root, "loop", false, &gl, err)) ||
         (st = mgi_cfg_check_known(&c, gm, mag, err)) ||
         (st = mgi_cfg_check_known(&c, gl, loop, err)) ||
-        (st = mgi_cfg_number(&c, gm, "kappa_n_m2_per_a2", pos, false, &m->kappa_n_m2_per_a2, err)) ||
-        (st = mgi_cfg_number(&c, gm, "rated_force_n", pos, false, &r->rated_force_n, err)) ||
-        (st = mgi_cfg_number(&c, gm, "rated_current_a", pos, false, &r->rated_current_a, err)) ||
-        (st = mgi_cfg_number(&c, gm, "rated_gap_m", pos, false, &r->rated_gap_m, err)) ||
-        (st = mgi_cfg_number(&c, gm, "bias_current_a", pos, false, &m->bias_current_a, err)) ||
-        (st = mgi_cfg_number(&c, gm, "gap_m", pos, false, &m->gap_m, err)) ||
-        (st = mgi_cfg_number(&c, gl, "kp_v_per_m", pos, false, &m->kp_v_per_m, err)) ||
-        (st = mgi_cfg_number(&c, gl, "tau1_s", nonneg, false, &m->tau1_s, err)) ||
+        (st = mgi_cfg_number(&c, gm, "kappa_n_m2_per_a2", MGI_RANGE_POSITIVE("> 0 N m^2/A^2"), false, &m->kappa_n_m2_per_a2, err)) ||
+        (st = mgi_cfg_number(&c, gm, "rated_force_n", MGI_RANGE_POSITIVE("> 0 N"), false, &r->rated_force_n, err)) ||
+        (st = mgi_cfg_number(&c, gm, "rated_current_a", MGI_RANGE_POSITIVE("> 0 A"), false, &r->rated_current_a, err)) ||
+        (st = mgi_cfg_number(&c, gm, "rated_gap_m", MGI_RANGE_POSITIVE("> 0 m"), false, &r->rated_gap_m, err)) ||
+        (st = mgi_cfg_number(&c, gm, "bias_current_a", MGI_RANGE_POSITIVE("> 0 A"), false, &m->bias_current_a, err)) ||
+        (st = mgi_cfg_number(&c, gm, "gap_m", MGI_RANGE_POSITIVE("> 0 m"), false, &m->gap_m, err)) ||
+        (st = mgi_cfg_number(&c, gl, "kp_v_per_m", MGI_RANGE_POSITIVE("> 0 V/m"), false, &m->kp_v_per_m, err)) ||
+        (st = mgi_cfg_number(&c, gl, "tau1_s", MGI_RANGE_NONNEG(">= 0 s"), false, &m->tau1_s, err)) ||
         (st = mgi_cfg_number(&c, gl, "kg", pos, false, &m->kg_v_per_v, err)) ||
         (st = mgi_cfg_number(&c, gl, "kr", nonneg, false, &m->kr_v_per_v, err)) ||
-        (st = mgi_cfg_number(&c, gl, "tau2_s", nonneg, false, &m->tau2_s, err)) ||
-        (st = mgi_cfg_number(&c, gl, "ka_a_per_v", pos, false, &m->ka_a_per_v, err)))
+        (st = mgi_cfg_number(&c, gl, "tau2_s", MGI_RANGE_NONNEG(">= 0 s"), false, &m->tau2_s, err)) ||
+        (st = mgi_cfg_number(&c, gl, "ka_a_per_v", MGI_RANGE_POSITIVE("> 0 A/V"), false, &m->ka_a_per_v, err)))
         goto out;
     if (points != floor(points)) {
         st = mgi_cfg_fail(&c, config_setting_get_member(root, "points"), err,
