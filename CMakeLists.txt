@@ -121,3 +121,7 @@ endforeach()
 if(MGI_BENCH_TARGETS)
   add_custom_target(benchmarks DEPENDS ${MGI_BENCH_TARGETS})
 endif()
+
+# The frequency-response kernel is a loop across points: let GCC vectorise it
+# fully (the default -O2 cost model is too timid here).
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/analysis/tf.c PROPERTIES COMPILE_OPTIONS "-O3")

@@ -45,6 +45,9 @@ mgi_status mgi_tf_div(const mgi_tf *a, const mgi_tf *b, mgi_tf *out);
 /* H(j w) for w in rad/s. */
 double complex mgi_tf_eval_jw(const mgi_tf *tf, double w_rad_s);
 
+/* H(j w[i]) for n frequencies: the batch form, vectorised across points. */
+void mgi_tf_eval_jw_many(const mgi_tf *tf, const double *w_rad_s, size_t n, double complex *out);
+
 /* Magnitude and phase over a grid of n angular frequencies (ascending).
  * Phase in degrees, unwrapped along the grid (no jump exceeds 180 deg),
  * anchored so that the first point lies in (-180, 180]. Either output may

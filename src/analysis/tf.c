@@ -111,17 +111,90 @@ static double complex poly_eval_jw(const mgi_poly *p, double w)
     return CMPLX(even, odd * w);
 }
 
+/* N/D by N conj(D) / |D|^2: one real division, and no call to the C
+ * library's general complex division (__divdc3). */
+static inline double complex cdiv(double nr, double ni, double dr, double di)
+{
+    const double inv = 1.0 / (dr * dr + di * di);
+    return CMPLX((nr * dr + ni * di) * inv, (ni * dr - nr * di) * inv);
+}
+
 double complex mgi_tf_eval_jw(const mgi_tf *tf, double w)
 {
-    return poly_eval_jw(&tf->num, w) / poly_eval_jw(&tf->den, w);
+    const double complex n = poly_eval_jw(&tf->num, w), d = poly_eval_jw(&tf->den, w);
+    return cdiv(creal(n), cimag(n), creal(d), cimag(d));
 }
+
+/* The batch kernel. Each polynomial is split into its even part (real at
+ * s = j w) and odd part (imaginary), each padded with leading zeros to L
+ * coefficients so that one Horner loop in -w^2 serves all four. L is a
+ * compile-time constant in every call below: the coefficient loop unrolls
+ * and the loop across points vectorises. */
+#define MGI_TF_HALF (MGI_TF_MAX_DEG / 2 + 1)
+typedef struct {
+    double ne[MGI_TF_HALF], no[MGI_TF_HALF], de[MGI_TF_HALF], dd[MGI_TF_HALF];
+} split_coeffs;
+
+static void split_poly(const mgi_poly *p, int L, double *even, double *odd)
+{
+    for (int k = 0; k < L; k++) { /* highest power first, for Horner */
+        const int ie = 2 * (L - 1 - k), io = ie + 1;
+        even[k] = ie <= p->deg ? p->c[ie] : 0.0;
+        odd[k] = io <= p->deg ? p->c[io] : 0.0;
+    }
+}
+
+static inline __attribute__((always_inline)) void
+eval_kernel(const split_coeffs *sc, const int L, const double *w, size_t n, double *o)
+{
+    for (size_t i = 0; i < n; i++) {
+        const double x = -w[i] * w[i];
+        double ne = 0.0, no = 0.0, de = 0.0, dd = 0.0;
+#pragma GCC unroll 8
+        for (int k = 0; k < L; k++) {
+            ne = ne * x + sc->ne[k];
+            no = no * x + sc->no[k];
+            de = de * x + sc->de[k];
+            dd = dd * x + sc->dd[k];
+        }
+        const double ni = no * w[i], di = dd * w[i];
+        const double inv = 1.0 / (de * de + di * di);
+        o[2 * i] = (ne * de + ni * di) * inv;
+        o[2 * i + 1] = (ni * de - ne * di) * inv;
+    }
+}
+
+__attribute__((target_clones("avx2", "default")))
+void mgi_tf_eval_jw_many(const mgi_tf *tf, const double *w, size_t n, double complex *out)
+{
+    const int deg = tf->num.deg > tf->den.deg ? tf->num.deg : tf->den.deg;
+    const int L = deg / 2 + 1;
+    split_coeffs sc;
+    split_poly(&tf->num, L, sc.ne, sc.no);
+    split_poly(&tf->den, L, sc.de, sc.dd);
+    double *o = (double *)out; /* C11 6.2.5p13: a complex is an array of two reals */
+    switch (L) {
+    case 1: eval_kernel(&sc, 1, w, n, o); break;
+    case 2: eval_kernel(&sc, 2, w, n, o); break;
+    case 3: eval_kernel(&sc, 3, w, n, o); break;
+    case 4: eval_kernel(&sc, 4, w, n, o); break;
+    case 5: eval_kernel(&sc, 5, w, n, o); break;
+    case 6: eval_kernel(&sc, 6, w, n, o); break;
+    default: eval_kernel(&sc, MGI_TF_HALF, w, n, o); break;
+    }
+}
+
+#define MGI_TF_BLOCK 256
 
 void mgi_tf_freqresp(const mgi_tf *tf, const double *w, size_t n, double *mag,
                      double *phase_deg)
 {
     double prev = 0.0, offset = 0.0;
+    double complex hb[MGI_TF_BLOCK];
     for (size_t k = 0; k < n; k++) {
-        const double complex h = mgi_tf_eval_jw(tf, w[k]);
+        if (k % MGI_TF_BLOCK == 0)
+            mgi_tf_eval_jw_many(tf, w + k, n - k < MGI_TF_BLOCK ? n - k : MGI_TF_BLOCK, hb);
+        const double complex h = hb[k % MGI_TF_BLOCK];
         if (mag)
             mag[k] = cabs(h);
         if (!phase_deg)

@@ -61,6 +61,28 @@ static void test_eval_matches_sum(void **state)
     }
 }
 
+static void test_batch_eval_every_degree(void **state)
+{
+    (void)state;
+    double c[MGI_TF_MAX_DEG + 1];
+    for (int i = 0; i <= MGI_TF_MAX_DEG; i++)
+        c[i] = 1.0 + 0.37 * i - 0.05 * i * i;
+    enum { N = 300 };
+    double w[N];
+    double complex h[N];
+    mgi_logspace(1e-2, 1e2, N, w);
+    for (int dn = 0; dn <= MGI_TF_MAX_DEG; dn++)
+        for (int dd = 0; dd <= MGI_TF_MAX_DEG; dd += 3) {
+            mgi_poly num = mgi_poly_make((size_t)dn + 1, c), den = mgi_poly_make((size_t)dd + 1, c + 1);
+            mgi_tf t = mgi_tf_make(&num, &den);
+            mgi_tf_eval_jw_many(&t, w, N, h);
+            for (int i = 0; i < N; i++) {
+                double complex ref = eval_by_sum(&num, CMPLX(0, w[i])) / eval_by_sum(&den, CMPLX(0, w[i]));
+                assert_close(cabs(h[i] - ref), 0.0, 0, 1e-12 * cabs(ref));
+            }
+        }
+}
+
 static void test_phase_unwrap(void **state)
 {
     (void)state;
@@ -159,7 +181,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_poly_mul_add),     cmocka_unit_test(test_eval_matches_sum),
-        cmocka_unit_test(test_phase_unwrap),     cmocka_unit_test(test_roots_and_stability),
+        cmocka_unit_test(test_batch_eval_every_degree), cmocka_unit_test(test_phase_unwrap),     cmocka_unit_test(test_roots_and_stability),
         cmocka_unit_test(test_stability_vs_routh), cmocka_unit_test(test_logspace),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
