@@ -71,6 +71,10 @@ static void data_limits(const mgi_plot_series *s, size_t ns, bool logx, bool log
         *y0 = isfinite(*y0) ? *y0 - 1.0 : 0.0;
         *y1 = *y0 + 2.0;
     }
+    /* A margin so that a curve on the extreme is not drawn on the frame. */
+    const double pad = 0.05 * (*y1 - *y0);
+    *y0 -= pad;
+    *y1 += pad;
 }
 
 /* Draw one series as runs of valid points (gaps where a value is invalid). */
