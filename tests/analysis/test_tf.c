@@ -64,8 +64,8 @@ static void test_eval_matches_sum(void **state)
 static void test_batch_eval_every_degree(void **state)
 {
     (void)state;
-    double c[MGI_TF_MAX_DEG + 1];
-    for (int i = 0; i <= MGI_TF_MAX_DEG; i++)
+    double c[MGI_TF_MAX_DEG + 2];
+    for (int i = 0; i <= MGI_TF_MAX_DEG + 1; i++)
         c[i] = 1.0 + 0.37 * i - 0.05 * i * i;
     enum { N = 300 };
     double w[N];
