@@ -31,12 +31,14 @@ typedef struct {
     const char *plot;
     /* A rated point given piecewise sets kappa once all three are known. */
     double rated_force_n, rated_current_a, rated_gap_m;
+    /* Or from the pole face and ampere-turns: kappa = mu0 A N^2. */
+    double pole_area_m2, turns;
 } request;
 
 enum {
     O_MODEL = 256, O_QTY, O_FN, O_ZETA, O_ZETA_P, O_BETA, O_MASS, O_FMIN, O_FMAX, O_POINTS,
     O_FORMAT, O_PLOT, O_CONFIG, O_FF_E, O_FF_HP, O_KAPPA, O_RF, O_RI, O_RG, O_IB, O_GAP, O_KP,
-    O_TAU1, O_KG, O_KR, O_TAU2, O_KA, O_HELP
+    O_TAU1, O_KG, O_KR, O_TAU2, O_KA, O_AREA, O_TURNS, O_HELP
 };
 
 static const struct option opts[] = {
@@ -67,6 +69,8 @@ static const struct option opts[] = {
     { "kr", required_argument, 0, O_KR },
     { "tau2", required_argument, 0, O_TAU2 },
     { "ka", required_argument, 0, O_KA },
+    { "pole-area", required_argument, 0, O_AREA },
+    { "turns", required_argument, 0, O_TURNS },
     { "help", no_argument, 0, O_HELP },
     { 0, 0, 0, 0 }
 };
@@ -91,6 +95,7 @@ static void help(void)
          "  --ff-highpass-hz H corner of the drift-removing high-pass (default 0 = ideal)\n"
          "relative-magnet (appendix B; defaults in docs/theory.md):\n"
          "  --kappa K | --rated-force N --rated-current A --rated-gap M\n"
+         "            | --pole-area M2 --turns N   (kappa = mu0 A N^2, eq. B4)\n"
          "  --bias-current A --gap M --kp V/m --tau1 S --kg G --kr G --tau2 S --ka A/V\n"
          "  --config FILE      libconfig file with the same settings (flags override)\n\n"
          "CSV on stdout: freq_hz,ratio,zeta,beta,magnitude,phase_deg");
@@ -105,7 +110,8 @@ static mgi_status load_config(const char *path, request *r, mgi_error *err)
                                        "ff_scale_error", "ff_highpass_hz", "magnet", "loop",
                                        NULL };
     static const char *const mag[] = { "kappa_n_m2_per_a2", "rated_force_n", "rated_current_a",
-                                       "rated_gap_m", "bias_current_a", "gap_m", NULL };
+                                       "rated_gap_m", "pole_area_m2", "turns",
+                                       "bias_current_a", "gap_m", NULL };
     static const char *const loop[] = { "kp_v_per_m", "tau1_s", "kg", "kr", "tau2_s",
                                         "ka_a_per_v", NULL };
     static const char *model_names[MGI_MODEL_COUNT + 1], *qty_names[MGI_QTY_COUNT + 1];
@@ -144,6 +150,8 @@ static mgi_status load_config(const char *path, request *r, mgi_error *err)
         (st = mgi_cfg_number(&c, gm, "rated_force_n", MGI_RANGE_POSITIVE("> 0 N"), false, &r->rated_force_n, err)) ||
         (st = mgi_cfg_number(&c, gm, "rated_current_a", MGI_RANGE_POSITIVE("> 0 A"), false, &r->rated_current_a, err)) ||
         (st = mgi_cfg_number(&c, gm, "rated_gap_m", MGI_RANGE_POSITIVE("> 0 m"), false, &r->rated_gap_m, err)) ||
+        (st = mgi_cfg_number(&c, gm, "pole_area_m2", MGI_RANGE_POSITIVE("> 0 m^2"), false, &r->pole_area_m2, err)) ||
+        (st = mgi_cfg_number(&c, gm, "turns", MGI_RANGE_POSITIVE("> 0"), false, &r->turns, err)) ||
         (st = mgi_cfg_number(&c, gm, "bias_current_a", MGI_RANGE_POSITIVE("> 0 A"), false, &m->bias_current_a, err)) ||
         (st = mgi_cfg_number(&c, gm, "gap_m", MGI_RANGE_POSITIVE("> 0 m"), false, &m->gap_m, err)) ||
         (st = mgi_cfg_number(&c, gl, "kp_v_per_m", MGI_RANGE_POSITIVE("> 0 V/m"), false, &m->kp_v_per_m, err)) ||
@@ -208,6 +216,8 @@ static bool apply_flag(request *r, int c, const char *v)
     case O_RF: return mgi_cli_double(cmd, "--rated-force", v, MGI_RANGE_POSITIVE("> 0 N"), &r->rated_force_n);
     case O_RI: return mgi_cli_double(cmd, "--rated-current", v, MGI_RANGE_POSITIVE("> 0 A"), &r->rated_current_a);
     case O_RG: return mgi_cli_double(cmd, "--rated-gap", v, MGI_RANGE_POSITIVE("> 0 m"), &r->rated_gap_m);
+    case O_AREA: return mgi_cli_double(cmd, "--pole-area", v, MGI_RANGE_POSITIVE("> 0 m^2"), &r->pole_area_m2);
+    case O_TURNS: return mgi_cli_double(cmd, "--turns", v, MGI_RANGE_POSITIVE("> 0"), &r->turns);
     case O_IB: return mgi_cli_double(cmd, "--bias-current", v, MGI_RANGE_POSITIVE("> 0 A"), &m->bias_current_a);
     case O_GAP: return mgi_cli_double(cmd, "--gap", v, MGI_RANGE_POSITIVE("> 0 m"), &m->gap_m);
     case O_KP: return mgi_cli_double(cmd, "--kp", v, pos, &m->kp_v_per_m);
@@ -256,10 +266,26 @@ static int parse(int argc, char **argv, request *r)
     return -1;
 }
 
-/* The rated point, when given, defines kappa (eq. B4). */
+/* A rated point or a pole geometry, when given, defines kappa (eq. B4). */
 static bool resolve_magnet(request *r)
 {
     int given = !isnan(r->rated_force_n) + !isnan(r->rated_current_a) + !isnan(r->rated_gap_m);
+    int geom = !isnan(r->pole_area_m2) + !isnan(r->turns);
+    mgi_magnet mg;
+    mgi_error err;
+    if (geom && given) {
+        mgi_cli_fail(cmd, "give the magnet as a rated point or as --pole-area/--turns, not both");
+        return false;
+    }
+    if (geom) {
+        if (geom != 2) {
+            mgi_cli_fail(cmd, "--pole-area and --turns go together (both > 0, or neither)");
+            return false;
+        }
+        mgi_magnet_from_geometry(r->pole_area_m2, r->turns, &mg, &err);
+        r->p.magnet.kappa_n_m2_per_a2 = mg.kappa_n_m2_per_a2;
+        return true;
+    }
     if (given == 0)
         return true;
     if (given != 3) {
@@ -267,8 +293,6 @@ static bool resolve_magnet(request *r)
                           "(all three > 0, or none)");
         return false;
     }
-    mgi_magnet mg;
-    mgi_error err;
     if (mgi_magnet_from_rated(r->rated_force_n, r->rated_current_a, r->rated_gap_m, &mg, &err)) {
         mgi_cli_fail(cmd, "%s", err.msg);
         return false;
@@ -404,6 +428,7 @@ int mgi_cmd_response(int argc, char **argv)
     r.n_beta = 1;
     r.f_min_hz = r.f_max_hz = NAN;
     r.rated_force_n = r.rated_current_a = r.rated_gap_m = NAN;
+    r.pole_area_m2 = r.turns = NAN;
     r.points = 400;
 
     int rc = parse(argc, argv, &r);

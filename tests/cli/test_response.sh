@@ -92,6 +92,15 @@ bad response --model relative-magnet --kg 0.1
 grep -q 'poles' "$T/err" || fail "unstable message names the poles"
 bad response --model relative-magnet --kr 0
 
+# kappa = mu0 A N^2: a pole face of 4 cm^2 with 500 turns is 1.2566e-4 N m^2/A^2, by hand;
+# the same loop given by its kappa must give the same curve.
+"$M" response --model relative-magnet --pole-area 4e-4 --turns 500 --points 4 >"$T/g1.csv" \
+    || fail "geometry magnet"
+"$M" response --model relative-magnet --kappa 1.2566370614359173e-4 --points 4 >"$T/g2.csv"
+cmp -s "$T/g1.csv" "$T/g2.csv" || fail "kappa = mu0 A N^2"
+bad response --model relative-magnet --pole-area 4e-4
+bad response --model relative-magnet --pole-area 4e-4 --turns 500 --rated-force 1 --rated-current 1 --rated-gap 1
+
 # --config (libconfig), with errors naming file, line and setting.
 cat >"$T/ok.cfg" <<'CFG'
 model = "relative-magnet";
