@@ -122,6 +122,10 @@ printf 'model = "passive"\nzeta = ;\n' >"$T/bad3.cfg"
 bad response --config "$T/bad3.cfg"
 bad response --config "$T/missing.cfg"
 
+# The commented example runs.
+"$M" response --config "$MGI_SRC/examples/relative-magnet.cfg" >"$T/ex.csv" || fail "example config"
+[ "$(wc -l <"$T/ex.csv")" -eq 401 ] || fail "example config rows"
+
 # --- every bad input of issue 2 -------------------------------------------
 bad response --model nope
 bad response --model passive --quantity nope
