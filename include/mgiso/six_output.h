@@ -1,0 +1,37 @@
+/* Outputs of the 6-DOF runs: summary (JSON and text), time series CSV,
+ * plots of gaps against time and of the 6x6 transmissibility. */
+#ifndef MGISO_SIX_OUTPUT_H
+#define MGISO_SIX_OUTPUT_H
+
+#include <complex.h>
+#include <stdio.h>
+
+#include "mgiso/six_sim.h"
+#include "mgiso/status.h"
+
+/* Translational DOF in g, rotational in rad/s^2 (names carry the unit). */
+void mgi_six_summary_json(FILE *f, const char *scenario, const mgi_six_scenario *sc,
+                          const mgi_six_summary *s);
+void mgi_six_summary_text(FILE *f, const char *scenario, const mgi_six_scenario *sc,
+                          const mgi_six_summary *s);
+/* 20 log10(payload / base) per DOF; NAN where the base is still. */
+double mgi_six_attenuation_db(const mgi_six_summary *s, int dof);
+
+void mgi_six_csv_header(FILE *f, size_t n_mag);
+void mgi_six_csv_row(FILE *f, const mgi_six_sample *s);
+
+/* Gap of every magnet (mm) against time. gap is n x n_mag row-major. */
+mgi_status mgi_six_plot_gaps(const char *path, const char *title, const double *t,
+                             const double *gap_m, size_t n, size_t n_mag, mgi_error *err);
+/* |T| of the 6x6 matrix against frequency: the six diagonal terms (solid)
+ * and, for each input, the largest cross term (dashed). t is n_freq x 6 x 6
+ * as [f][input][output]. */
+mgi_status mgi_six_plot_transmissibility(const char *path, const char *title,
+                                         const double *freq_hz, const double complex *t,
+                                         size_t n_freq, mgi_error *err);
+
+/* Largest |T_ij|, i != j, over frequencies and pairs, and where. */
+double mgi_six_max_cross(const double complex *t, size_t n_freq, int *in, int *out,
+                         size_t *at);
+
+#endif

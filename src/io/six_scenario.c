@@ -1,0 +1,497 @@
+/* Reading 6-DOF scenario files. */
+#include "mgiso/six_scenario.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "mgiso/config.h"
+#include "mgiso/units.h"
+
+#define TRY(x)                                                                                \
+    do {                                                                                      \
+        mgi_status st_ = (x);                                                                 \
+        if (st_)                                                                              \
+            return st_;                                                                       \
+    } while (0)
+
+static const char *const dof_words[] = { "x", "y", "z", "rx", "ry", "rz", NULL };
+
+bool mgi_six_scenario_is_sixdof(const char *path)
+{
+    mgi_cfg c;
+    mgi_error err;
+    if (mgi_cfg_open(&c, path, &err))
+        return false;
+    bool yes = config_setting_get_member(mgi_cfg_root(&c), "sixdof") != NULL;
+    mgi_cfg_close(&c);
+    return yes;
+}
+
+/* A number for all six DOF, or a list of six. */
+static mgi_status per_dof(const mgi_cfg *c, const config_setting_t *g, const char *name,
+                          mgi_range r, mgi_real out[6], mgi_error *err)
+{
+    double v[6];
+    size_t n = 0;
+    TRY(mgi_cfg_number_list(c, g, name, r, false, v, 6, &n, err));
+    if (n == 0)
+        return MGI_OK;
+    if (n != 1 && n != 6)
+        return mgi_cfg_fail(c, config_setting_get_member(g, name), err,
+                            "must be one number or six (x y z rx ry rz)");
+    for (int k = 0; k < 6; k++)
+        out[k] = (mgi_real)v[n == 1 ? 0 : k];
+    return MGI_OK;
+}
+
+static mgi_status vec3(const mgi_cfg *c, const config_setting_t *g, const char *name,
+                       mgi_range r, bool required, double out[3], mgi_error *err)
+{
+    size_t n = 0;
+    double v[3];
+    TRY(mgi_cfg_number_list(c, g, name, r, required, v, 3, &n, err));
+    if (n == 0)
+        return MGI_OK;
+    if (n != 3)
+        return mgi_cfg_fail(c, config_setting_get_member(g, name), err, "must hold 3 numbers");
+    memcpy(out, v, sizeof v);
+    return MGI_OK;
+}
+
+static void normalise(double v[3])
+{
+    double n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    for (int k = 0; k < 3; k++)
+        v[k] /= n;
+}
+
+/* --- sixdof { } ------------------------------------------------------------ */
+
+static mgi_status read_geometry(const mgi_cfg *c, const config_setting_t *g,
+                                mgi_six_geometry *geo, mgi_error *err)
+{
+    static const char *const known[] = { "mass_kg", "inertia_kg_m2", "site_radius_m",
+                                         "cg_height_m", "gap_m", "current_limit_a", "stroke_m",
+                                         "stop_stiffness_n_m", "stop_damping_n_s_m", NULL };
+    if (!g)
+        return MGI_OK;
+    TRY(mgi_cfg_check_known(c, g, known, err));
+    TRY(mgi_cfg_number(c, g, "mass_kg", MGI_RANGE_CLOSED(0.01, 1e4, "0.01..1e4 kg"), false,
+                       &geo->mass_kg, err));
+    TRY(vec3(c, g, "inertia_kg_m2", MGI_RANGE_CLOSED(1e-6, 1e4, "1e-6..1e4 kg m^2"), false,
+             geo->inertia_kg_m2, err));
+    TRY(mgi_cfg_number(c, g, "site_radius_m", MGI_RANGE_CLOSED(0.01, 10, "0.01..10 m"), false,
+                       &geo->site_radius_m, err));
+    TRY(mgi_cfg_number(c, g, "cg_height_m", MGI_RANGE_CLOSED(-10, 10, "-10..10 m"), false,
+                       &geo->cg_height_m, err));
+    TRY(mgi_cfg_number(c, g, "gap_m", MGI_RANGE_CLOSED(1e-4, 0.1, "1e-4..0.1 m"), false,
+                       &geo->gap_m, err));
+    TRY(mgi_cfg_number(c, g, "current_limit_a", MGI_RANGE_CLOSED(0.01, 100, "0.01..100 A"),
+                       false, &geo->current_limit_a, err));
+    TRY(mgi_cfg_number(c, g, "stroke_m",
+                       MGI_RANGE_CLOSED(MGI_SIX_MIN_STROKE_M, 0.1, ">= 0.00762 m (paper), <= 0.1"),
+                       false, &geo->stroke_m, err));
+    TRY(mgi_cfg_number(c, g, "stop_stiffness_n_m", MGI_RANGE_CLOSED(1e3, 1e9, "1e3..1e9 N/m"),
+                       false, &geo->stop_stiffness_n_m, err));
+    return mgi_cfg_number(c, g, "stop_damping_n_s_m", MGI_RANGE_CLOSED(0, 1e7, "0..1e7 N s/m"),
+                          false, &geo->stop_damping_n_s_m, err);
+}
+
+static mgi_status read_site(const mgi_cfg *c, const config_setting_t *s, mgi_six_site *site,
+                            mgi_error *err)
+{
+    static const char *const known[] = { "pos_m", "axes", NULL };
+    if (!config_setting_is_group(s))
+        return mgi_cfg_fail(c, s, err, "must be a group { pos_m = [...]; axes = [...]; }");
+    TRY(mgi_cfg_check_known(c, s, known, err));
+    TRY(vec3(c, s, "pos_m", MGI_RANGE_CLOSED(-10, 10, "-10..10 m"), true, site->pos_m, err));
+    double ax[9];
+    size_t n = 0;
+    TRY(mgi_cfg_number_list(c, s, "axes", MGI_RANGE_CLOSED(-1, 1, "-1..1"), true, ax, 9, &n,
+                            err));
+    if (n != 9)
+        return mgi_cfg_fail(c, config_setting_get_member(s, "axes"), err,
+                            "must hold 9 numbers (three axis vectors)");
+    for (int a = 0; a < 3; a++) {
+        memcpy(site->axis[a], ax + 3 * a, 3 * sizeof(double));
+        if (!(fabs(ax[3 * a]) + fabs(ax[3 * a + 1]) + fabs(ax[3 * a + 2]) > 0))
+            return mgi_cfg_fail(c, config_setting_get_member(s, "axes"), err,
+                                "axis %d is the zero vector", a);
+        normalise(site->axis[a]);
+    }
+    return MGI_OK;
+}
+
+static mgi_status read_magnet(const mgi_cfg *c, const config_setting_t *s,
+                              const mgi_six_layout *l, const mgi_six_geometry *geo,
+                              mgi_six_magnet *m, mgi_error *err)
+{
+    static const char *const known[] = { "site", "dir", "gap_m", "current_limit_a", NULL };
+    if (!config_setting_is_group(s))
+        return mgi_cfg_fail(c, s, err, "must be a group { site = N; dir = [...]; }");
+    TRY(mgi_cfg_check_known(c, s, known, err));
+    double site = 0;
+    char txt[64];
+    snprintf(txt, sizeof txt, "0..%zu", l->n_sites ? l->n_sites - 1 : 0);
+    TRY(mgi_cfg_number(c, s, "site", MGI_RANGE_CLOSED(0, (double)l->n_sites - 1, txt), true,
+                       &site, err));
+    m->site = (int)site;
+    memcpy(m->pos_m, l->site[m->site].pos_m, sizeof m->pos_m);
+    TRY(vec3(c, s, "dir", MGI_RANGE_CLOSED(-1, 1, "-1..1"), true, m->dir, err));
+    if (!(fabs(m->dir[0]) + fabs(m->dir[1]) + fabs(m->dir[2]) > 0))
+        return mgi_cfg_fail(c, config_setting_get_member(s, "dir"), err, "is the zero vector");
+    normalise(m->dir);
+    m->gap_m = geo->gap_m;
+    m->current_limit_a = geo->current_limit_a;
+    m->kappa_n_m2_per_a2 = MGI_SIX_RATED_FORCE_N * MGI_SIX_RATED_GAP_M * MGI_SIX_RATED_GAP_M /
+                           (MGI_SIX_RATED_CURRENT_A * MGI_SIX_RATED_CURRENT_A);
+    TRY(mgi_cfg_number(c, s, "gap_m", MGI_RANGE_CLOSED(1e-4, 0.1, "1e-4..0.1 m"), false,
+                       &m->gap_m, err));
+    return mgi_cfg_number(c, s, "current_limit_a", MGI_RANGE_CLOSED(0.01, 100, "0.01..100 A"),
+                          false, &m->current_limit_a, err);
+}
+
+static mgi_status read_list(const mgi_cfg *c, const config_setting_t *g, const char *name,
+                            size_t max, const config_setting_t **out, size_t *n, mgi_error *err)
+{
+    const config_setting_t *s = config_setting_get_member(g, name);
+    *out = s;
+    *n = 0;
+    if (!s)
+        return mgi_cfg_fail(c, g, err, "needs a list '%s = ( { ... }, ... )' for layout custom",
+                            name);
+    if (!config_setting_is_list(s) || config_setting_length(s) < 1 ||
+        (size_t)config_setting_length(s) > max)
+        return mgi_cfg_fail(c, s, err, "must be a list ( { ... }, ... ) of 1 to %zu groups", max);
+    *n = (size_t)config_setting_length(s);
+    return MGI_OK;
+}
+
+static mgi_status read_custom(const mgi_cfg *c, const config_setting_t *g,
+                              const mgi_six_geometry *geo, mgi_six_layout *l, mgi_error *err)
+{
+    const config_setting_t *list;
+    size_t n;
+    memset(l, 0, sizeof *l);
+    snprintf(l->name, sizeof l->name, "custom");
+    l->mass_kg = geo->mass_kg;
+    for (int k = 0; k < 3; k++)
+        l->inertia_kg_m2[k][k] = geo->inertia_kg_m2[k];
+    l->stroke_m = geo->stroke_m;
+    l->stop_stiffness_n_m = geo->stop_stiffness_n_m;
+    l->stop_damping_n_s_m = geo->stop_damping_n_s_m;
+    TRY(read_list(c, g, "sites", MGI_SIX_MAX_SITES, &list, &n, err));
+    l->n_sites = n;
+    for (size_t i = 0; i < n; i++)
+        TRY(read_site(c, config_setting_get_elem(list, (unsigned)i), &l->site[i], err));
+    TRY(read_list(c, g, "magnets", MGI_SIX_MAX_MAGNETS, &list, &n, err));
+    l->n_magnets = n;
+    for (size_t i = 0; i < n; i++)
+        TRY(read_magnet(c, config_setting_get_elem(list, (unsigned)i), l, geo, &l->mag[i], err));
+    return MGI_OK;
+}
+
+static mgi_status read_umbilical(const mgi_cfg *c, const config_setting_t *g,
+                                 mgi_six_scenario *sc, mgi_error *err)
+{
+    static const char *const known[] = { "stiffness", "damping", NULL };
+    if (!g)
+        return MGI_OK;
+    TRY(mgi_cfg_check_known(c, g, known, err));
+    mgi_real k[6] = { 0 }, d[6] = { 0 };
+    TRY(per_dof(c, g, "stiffness", MGI_RANGE_CLOSED(0, 1e7, "0..1e7 N/m or N m/rad"), k, err));
+    TRY(per_dof(c, g, "damping", MGI_RANGE_CLOSED(0, 1e6, "0..1e6 N s/m or N m s/rad"), d, err));
+    for (int i = 0; i < 6; i++) {
+        sc->umb_k[i * 7] = (double)k[i];
+        sc->umb_c[i * 7] = (double)d[i];
+    }
+    return MGI_OK;
+}
+
+static mgi_status read_sixdof(const mgi_cfg *c, const config_setting_t *g, mgi_six_scenario *sc,
+                              mgi_error *err)
+{
+    static const char *const known[] = { "layout", "geometry", "sites", "magnets", "umbilical",
+                                         NULL };
+    static const char *const layouts[] = { "prototype-9", "push-pull-12", "custom", NULL };
+    TRY(mgi_cfg_check_known(c, g, known, err));
+    int kind = MGI_SIX_PROTOTYPE_9;
+    TRY(mgi_cfg_choice(c, g, "layout", layouts, true, &kind, err));
+    mgi_six_geometry geo;
+    mgi_six_geometry_default(&geo);
+    const config_setting_t *gg;
+    TRY(mgi_cfg_group(c, g, "geometry", false, &gg, err));
+    TRY(read_geometry(c, gg, &geo, err));
+    if (kind == MGI_SIX_CUSTOM) {
+        TRY(read_custom(c, g, &geo, &sc->layout, err));
+    } else {
+        if (config_setting_get_member(g, "sites") || config_setting_get_member(g, "magnets"))
+            return mgi_cfg_fail(c, g, err, "sites and magnets are for layout \"custom\" only");
+        TRY(mgi_six_layout_make((mgi_six_layout_kind)kind, &geo, &sc->layout, err));
+    }
+    const config_setting_t *ug;
+    TRY(mgi_cfg_group(c, g, "umbilical", false, &ug, err));
+    return read_umbilical(c, ug, sc, err);
+}
+
+/* --- control { } ----------------------------------------------------------- */
+
+static mgi_status read_control(const mgi_cfg *c, const config_setting_t *g, mgi_six_scenario *sc,
+                               bool *gravity_ff, mgi_error *err)
+{
+    static const char *const known[] = { "mode", "rate_hz", "fn_hz", "zeta", "integral_hz",
+                                         "axis_mass_kg", "base_feedforward", "base_highpass_hz",
+                                         "gravity_feedforward", "gravity_estimate_hz",
+                                         "deriv_hz", "bias_force_n", "integral_limit_m_s2",
+                                         NULL };
+    static const char *const modes[] = { "independent", "coupled", NULL };
+    mgi_ctrl_six_params *p = &sc->ctrl;
+    if (!g)
+        return MGI_OK;
+    TRY(mgi_cfg_check_known(c, g, known, err));
+    int mode = (int)p->mode;
+    TRY(mgi_cfg_choice(c, g, "mode", modes, false, &mode, err));
+    p->mode = (mgi_ctrl_six_mode)mode;
+    double v = (double)p->rate_hz;
+    TRY(mgi_cfg_number(c, g, "rate_hz", MGI_RANGE_CLOSED(10, 1e6, "10..1e6 Hz"), false, &v, err));
+    p->rate_hz = (mgi_real)v;
+    char fn_txt[64];
+    snprintf(fn_txt, sizeof fn_txt, "> 0 and < rate/20 = %g Hz", v / 20);
+    TRY(per_dof(c, g, "fn_hz", (mgi_range){ 0, v / 20, true, true, fn_txt }, p->fn_hz, err));
+    TRY(per_dof(c, g, "zeta", MGI_RANGE_CLOSED(1e-3, 100, "0.001..100"), p->zeta, err));
+    TRY(per_dof(c, g, "integral_hz", MGI_RANGE_NONNEG(">= 0 Hz, below fn_hz"), p->integral_hz,
+                err));
+    for (int k = 0; k < 6; k++)
+        if (!(p->integral_hz[k] < p->fn_hz[k]))
+            return mgi_cfg_fail(c, config_setting_get_member(g, "integral_hz"), err,
+                                "= %g for %s: must be below fn_hz (%g Hz)",
+                                (double)p->integral_hz[k], dof_words[k], (double)p->fn_hz[k]);
+    struct { const char *name; mgi_real *dst; mgi_range r; } nums[] = {
+        { "axis_mass_kg", &p->axis_mass_kg, MGI_RANGE_CLOSED(0, 1e4, "0 (mass/sites)..1e4 kg") },
+        { "base_highpass_hz", &p->base_highpass_hz, MGI_RANGE_CLOSED(1e-4, 10, "1e-4..10 Hz") },
+        { "gravity_estimate_hz", &p->gravity_estimate_hz,
+          MGI_RANGE_CLOSED(0, 10, "0 (off)..10 Hz") },
+        { "deriv_hz", &p->deriv_hz, (mgi_range){ 0, v / 2, true, true, "> 0 and < rate/2" } },
+        { "bias_force_n", &p->bias_force_n, MGI_RANGE_CLOSED(0, 1e4, "0..1e4 N") },
+        { "integral_limit_m_s2", &p->integral_limit_m_s,
+          MGI_RANGE_CLOSED(1e-3, 1e4, "1e-3..1e4 m/s^2") },
+    };
+    for (size_t i = 0; i < sizeof nums / sizeof nums[0]; i++) {
+        double x = (double)*nums[i].dst;
+        TRY(mgi_cfg_number(c, g, nums[i].name, nums[i].r, false, &x, err));
+        *nums[i].dst = (mgi_real)x;
+    }
+    TRY(mgi_cfg_bool(c, g, "base_feedforward", false, &p->base_feedforward, err));
+    return mgi_cfg_bool(c, g, "gravity_feedforward", false, gravity_ff, err);
+}
+
+/* --- sensors { } ----------------------------------------------------------- */
+
+static mgi_status read_channel(const mgi_cfg *c, const config_setting_t *g, const char *unit,
+                               mgi_six_channel_model *m, mgi_error *err)
+{
+    char bias[32], noise[32], range[32];
+    snprintf(bias, sizeof bias, "bias_%s", unit);
+    snprintf(noise, sizeof noise, "noise_%s", unit);
+    snprintf(range, sizeof range, "range_%s", unit);
+    const char *const known[] = { "tau_s", bias, noise, "bits", range, NULL };
+    if (!g)
+        return MGI_OK;
+    TRY(mgi_cfg_check_known(c, g, known, err));
+    TRY(mgi_cfg_number(c, g, "tau_s", MGI_RANGE_CLOSED(0, 0.99, "0..0.99 s"), false, &m->tau_s,
+                       err));
+    TRY(mgi_cfg_number(c, g, bias, MGI_RANGE_CLOSED(-1e3, 1e3, "-1e3..1e3"), false, &m->bias,
+                       err));
+    TRY(mgi_cfg_number(c, g, noise, MGI_RANGE_CLOSED(0, 1e3, "0..1e3 rms per sample"), false,
+                       &m->noise_rms, err));
+    double bits = m->bits;
+    TRY(mgi_cfg_number(c, g, "bits", MGI_RANGE_CLOSED(0, 32, "0 (ideal)..32"), false, &bits,
+                       err));
+    m->bits = (int)bits;
+    return mgi_cfg_number(c, g, range, MGI_RANGE_CLOSED(1e-9, 1e6, "> 0 full scale"), false,
+                          &m->range, err);
+}
+
+static mgi_status read_sensors(const mgi_cfg *c, const config_setting_t *g,
+                               mgi_six_sensor_params *p, mgi_error *err)
+{
+    static const char *const known[] = { "gap", "accel", NULL };
+    if (!g)
+        return MGI_OK;
+    TRY(mgi_cfg_check_known(c, g, known, err));
+    const config_setting_t *s;
+    TRY(mgi_cfg_group(c, g, "gap", false, &s, err));
+    TRY(read_channel(c, s, "m", &p->gap, err));
+    TRY(mgi_cfg_group(c, g, "accel", false, &s, err));
+    return read_channel(c, s, "m_s2", &p->accel, err);
+}
+
+/* --- environment { } ------------------------------------------------------- */
+
+static mgi_status read_learjet(const mgi_cfg *c, const config_setting_t *g, mgi_six_learjet *j,
+                               mgi_error *err)
+{
+    static const char *const known[] = { "cruise_s", "pullup_s", "lowg_s", "pullout_s",
+                                         "ramp_s", "pullup_g", "lowg_g", NULL };
+    if (!g)
+        return MGI_OK;
+    TRY(mgi_cfg_check_known(c, g, known, err));
+    mgi_range t = MGI_RANGE_CLOSED(0, 600, "0..600 s");
+    TRY(mgi_cfg_number(c, g, "cruise_s", t, false, &j->cruise_s, err));
+    TRY(mgi_cfg_number(c, g, "pullup_s", t, false, &j->pullup_s, err));
+    TRY(mgi_cfg_number(c, g, "lowg_s", t, false, &j->lowg_s, err));
+    TRY(mgi_cfg_number(c, g, "pullout_s", t, false, &j->pullout_s, err));
+    TRY(mgi_cfg_number(c, g, "ramp_s", MGI_RANGE_CLOSED(0.01, 60, "0.01..60 s"), false,
+                       &j->ramp_s, err));
+    TRY(mgi_cfg_number(c, g, "pullup_g", MGI_RANGE_CLOSED(0, 5, "0..5 g"), false, &j->pullup_g,
+                       err));
+    return mgi_cfg_number(c, g, "lowg_g", MGI_RANGE_CLOSED(-0.5, 0.5, "-0.5..0.5 g"), false,
+                          &j->lowg_g, err);
+}
+
+static mgi_status read_base_entry(const mgi_cfg *c, const config_setting_t *s,
+                                  mgi_six_scenario *sc, unsigned long seed, mgi_error *err)
+{
+    static const char *const known[] = { "dof", "kind", "amplitude_g", "amplitude_rad_s2",
+                                         "rms_g", "rms_rad_s2", "freq_hz", "phase_deg",
+                                         "f_lo_hz", "f_hi_hz", "lines", "t0_s", NULL };
+    static const char *const kinds[] = { "sine", "random", "pulse", "table1", NULL };
+    if (!config_setting_is_group(s))
+        return mgi_cfg_fail(c, s, err, "must be a group { dof = \"x\"; kind = \"sine\"; ... }");
+    TRY(mgi_cfg_check_known(c, s, known, err));
+    int dof = 0, kind = 0;
+    TRY(mgi_cfg_choice(c, s, "dof", dof_words, true, &dof, err));
+    TRY(mgi_cfg_choice(c, s, "kind", kinds, true, &kind, err));
+    if (kind == 3) {
+        if (dof > 2)
+            return mgi_cfg_fail(c, s, err, "kind \"table1\" needs dof x, y or z");
+        TRY(mgi_six_env_add_table1(&sc->env, dof, seed, err));
+        return MGI_OK;
+    }
+    bool rot = dof >= 3;
+    double scale = rot ? 1.0 : MGI_G0_M_S2, amp = 0, f = 0, ph = 0, flo = 0, fhi = 0, n = 16,
+           t0 = 0;
+    mgi_range ar = MGI_RANGE_CLOSED(0, 100, rot ? "0..100 rad/s^2" : "0..100 g");
+    const char *an = kind == 1 ? (rot ? "rms_rad_s2" : "rms_g")
+                               : (rot ? "amplitude_rad_s2" : "amplitude_g");
+    TRY(mgi_cfg_number(c, s, an, ar, true, &amp, err));
+    mgi_range fr = MGI_RANGE_POSITIVE("> 0 Hz");
+    if (kind == 1) {
+        TRY(mgi_cfg_number(c, s, "f_lo_hz", fr, true, &flo, err));
+        TRY(mgi_cfg_number(c, s, "f_hi_hz", fr, true, &fhi, err));
+        TRY(mgi_cfg_number(c, s, "lines", MGI_RANGE_CLOSED(1, 256, "1..256"), false, &n, err));
+        if (!(fhi > flo))
+            return mgi_cfg_fail(c, s, err, "f_hi_hz must exceed f_lo_hz");
+        return mgi_six_env_add_random(&sc->env, dof, amp * scale, flo, fhi, (size_t)n, seed, err);
+    }
+    TRY(mgi_cfg_number(c, s, "freq_hz", fr, true, &f, err));
+    if (kind == 2) {
+        TRY(mgi_cfg_number(c, s, "t0_s", MGI_RANGE_NONNEG(">= 0 s"), false, &t0, err));
+        return mgi_six_env_add_pulse(&sc->env, dof, amp * scale, f, t0, err);
+    }
+    TRY(mgi_cfg_number(c, s, "phase_deg", MGI_RANGE_CLOSED(-360, 360, "-360..360 deg"), false,
+                       &ph, err));
+    return mgi_six_env_add_sine(&sc->env, dof, amp * scale, f, ph * MGI_PI / 180.0, err);
+}
+
+static mgi_status read_environment(const mgi_cfg *c, const config_setting_t *g,
+                                   mgi_six_scenario *sc, mgi_error *err)
+{
+    static const char *const known[] = { "gravity", "gravity_g", "learjet", "base", NULL };
+    static const char *const grav[] = { "lab", "orbit", "learjet", "vector", NULL };
+    if (!g)
+        return MGI_OK;
+    TRY(mgi_cfg_check_known(c, g, known, err));
+    int gk = 0;
+    TRY(mgi_cfg_choice(c, g, "gravity", grav, false, &gk, err));
+    mgi_six_gravity *gv = &sc->env.gravity;
+    gv->kind = gk == 2 ? MGI_SIX_GRAVITY_LEARJET : MGI_SIX_GRAVITY_CONSTANT;
+    gv->g_g[2] = gk == 1 ? 0.0 : -1.0;
+    if (gk == 3)
+        TRY(vec3(c, g, "gravity_g", MGI_RANGE_CLOSED(-5, 5, "-5..5 g"), true, gv->g_g, err));
+    else if (config_setting_get_member(g, "gravity_g"))
+        return mgi_cfg_fail(c, config_setting_get_member(g, "gravity_g"), err,
+                            "is only read with gravity = \"vector\"");
+    const config_setting_t *jg;
+    TRY(mgi_cfg_group(c, g, "learjet", false, &jg, err));
+    TRY(read_learjet(c, jg, &gv->jet, err));
+    const config_setting_t *b = config_setting_get_member(g, "base");
+    if (!b)
+        return MGI_OK;
+    if (!config_setting_is_list(b))
+        return mgi_cfg_fail(c, b, err, "must be a list ( { ... }, ... )");
+    for (int i = 0; i < config_setting_length(b); i++)
+        TRY(read_base_entry(c, config_setting_get_elem(b, (unsigned)i), sc,
+                            sc->seed + 1000u * (unsigned long)(i + 1), err));
+    return MGI_OK;
+}
+
+/* --- simulation { } -------------------------------------------------------- */
+
+static mgi_status read_simulation(const mgi_cfg *c, const config_setting_t *g,
+                                  mgi_six_scenario *sc, mgi_error *err)
+{
+    static const char *const known[] = { "duration_s", "plant_substeps", "start", "seed",
+                                         "compute_delay", NULL };
+    static const char *const starts[] = { "nominal", "stops", NULL };
+    if (!g)
+        return MGI_OK;
+    TRY(mgi_cfg_check_known(c, g, known, err));
+    TRY(mgi_cfg_number(c, g, "duration_s", MGI_RANGE_CLOSED(1e-3, 1e6, "1e-3..1e6 s"), false,
+                       &sc->duration_s, err));
+    double n = sc->substeps, seed = (double)sc->seed;
+    TRY(mgi_cfg_number(c, g, "plant_substeps", MGI_RANGE_CLOSED(1, 64, "1..64"), false, &n, err));
+    sc->substeps = (int)n;
+    TRY(mgi_cfg_number(c, g, "seed", MGI_RANGE_CLOSED(0, 4294967295.0, "0..2^32-1"), false, &seed,
+                       err));
+    sc->seed = (unsigned long)seed;
+    int st = sc->start_on_stops ? 1 : 0;
+    TRY(mgi_cfg_choice(c, g, "start", starts, false, &st, err));
+    sc->start_on_stops = st == 1;
+    return mgi_cfg_bool(c, g, "compute_delay", false, &sc->compute_delay, err);
+}
+
+static mgi_status read_all(const mgi_cfg *c, mgi_six_scenario *sc, mgi_error *err)
+{
+    static const char *const known[] = { "sixdof", "control", "sensors", "environment",
+                                         "simulation", NULL };
+    const config_setting_t *root = mgi_cfg_root(c), *g;
+    TRY(mgi_cfg_check_known(c, root, known, err));
+    TRY(mgi_cfg_group(c, root, "simulation", false, &g, err));
+    TRY(read_simulation(c, g, sc, err)); /* first: the seed feeds the random lines */
+    TRY(mgi_cfg_group(c, root, "sixdof", true, &g, err));
+    TRY(read_sixdof(c, g, sc, err));
+    bool gravity_ff = true;
+    TRY(mgi_cfg_group(c, root, "control", false, &g, err));
+    TRY(read_control(c, g, sc, &gravity_ff, err));
+    TRY(mgi_cfg_group(c, root, "sensors", false, &g, err));
+    TRY(read_sensors(c, g, &sc->sensors, err));
+    TRY(mgi_cfg_group(c, root, "environment", false, &g, err));
+    TRY(read_environment(c, g, sc, err));
+    double g0[3] = { 0, 0, 0 };
+    if (gravity_ff)
+        mgi_six_gravity_at(&sc->env.gravity, 0.0, g0);
+    for (int k = 0; k < 3; k++)
+        sc->ctrl.gravity_m_s2[k] = (mgi_real)g0[k];
+    return MGI_OK;
+}
+
+mgi_status mgi_six_scenario_load(const char *path, mgi_six_scenario *out, mgi_error *err)
+{
+    mgi_cfg c;
+    mgi_status st = mgi_six_scenario_default(out, MGI_SIX_PROTOTYPE_9, err);
+    if (st)
+        return st;
+    if ((st = mgi_cfg_open(&c, path, err)))
+        return st;
+    st = read_all(&c, out, err);
+    mgi_cfg_close(&c);
+    if (st)
+        return st;
+    if ((st = mgi_six_scenario_check(out, err))) {
+        char msg[sizeof err->msg];
+        snprintf(msg, sizeof msg, "%s", err->msg);
+        return mgi_error_set(err, st, "%s: %s", path, msg);
+    }
+    return MGI_OK;
+}
