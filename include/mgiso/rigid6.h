@@ -46,20 +46,31 @@ typedef struct {
     double r[3], q[4], v[3], w[3];
 } mgi_rigid6_state;
 
+#define MGI_RIGID6_MAX_POINTS (MGI_SIX_MAX_MAGNETS + MGI_SIX_MAX_SITES)
+
+/* Forces are evaluated in base axes, where pole faces, pull directions and
+ * stops are constant; armature and site points that coincide are rotated
+ * once per evaluation (a prototype-9 site is one point for three magnets,
+ * its sensors and its stops). */
 typedef struct {
     const mgi_six_layout *layout;
+    size_t n_points;
+    double point[MGI_RIGID6_MAX_POINTS][3]; /* distinct body points */
+    int mag_point[MGI_SIX_MAX_MAGNETS], site_point[MGI_SIX_MAX_SITES];
+    double mag_c0[MGI_SIX_MAX_MAGNETS]; /* dir . pole face (base axes) */
     double inv_inertia[3][3];
     double umb_k[6][6], umb_c[6][6]; /* on [dr; dtheta] in base axes */
     bool has_umbilical;
     double min_gap_m; /* force-law floor: the stops keep h well above it */
 } mgi_rigid6;
 
-void mgi_rigid6_base_prepare(const mgi_six_base_motion *m, mgi_rigid6_base *b);
 
 /* umb_k, umb_c: 6x6 row-major, or NULL for none. Inertia must be
  * symmetric positive definite. */
 mgi_status mgi_rigid6_init(mgi_rigid6 *p, const mgi_six_layout *l, const double *umb_k,
                            const double *umb_c, mgi_error *err);
+
+void mgi_rigid6_base_prepare(const mgi_six_base_motion *m, mgi_rigid6_base *b);
 
 /* Payload at the nominal pose relative to the base b, moving with it. */
 void mgi_rigid6_state_nominal(const mgi_rigid6_base *b, mgi_rigid6_state *s);
@@ -82,6 +93,10 @@ void mgi_rigid6_gaps(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_r
  * axes): channel 3 s + a. What the gap sensors and the stops see. */
 void mgi_rigid6_site_disp(const mgi_rigid6 *p, const mgi_rigid6_state *s,
                           const mgi_rigid6_base *b, double *disp_m);
+
+/* Both of the above from one pose evaluation (either output may be NULL). */
+void mgi_rigid6_measure(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
+                        double *gap_m, double *disp_m);
 
 /* Payload pose as 6 DOF: CG position and the rotation vector of q. */
 void mgi_rigid6_pose(const mgi_rigid6_state *s, double dof[6]);

@@ -83,7 +83,7 @@ typedef struct {
     double c, s;       /* cos, sin of the phase at t */
     double ch, sh;     /* rotation by half a step */
     double cf, sf;     /* rotation by a step */
-    double amp, w;
+    double amp, vel_amp, pos_amp; /* A, A/w, A/w^2 */
     int dof;
 } mgi_six_phasor;
 

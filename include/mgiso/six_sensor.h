@@ -8,6 +8,8 @@
 #ifndef MGISO_SIX_SENSOR_H
 #define MGISO_SIX_SENSOR_H
 
+#include <stdbool.h>
+
 #include <gsl/gsl_rng.h>
 
 #include "mgiso/six_layout.h"
@@ -32,6 +34,7 @@ typedef struct {
     double gap_state[MGI_SIX_MAX_CHANNELS], acc_state[MGI_SIX_MAX_CHANNELS];
     gsl_rng *rng;
     int primed;
+    bool ideal; /* no lag, bias, noise or ADC: copy through */
 } mgi_six_sensors;
 
 void mgi_six_sensor_params_ideal(mgi_six_sensor_params *p);

@@ -198,12 +198,14 @@ void mgi_six_env_start(mgi_six_env *e, const mgi_six_env_spec *spec, double dt)
     for (size_t k = 0; k < e->n; k++) {
         const mgi_six_line *l = &spec->line[k];
         mgi_six_phasor *p = &e->ph[k];
-        p->w = MGI_TWO_PI * l->freq_hz;
+        double w = MGI_TWO_PI * l->freq_hz;
         p->amp = l->amp;
+        p->vel_amp = l->amp / w;
+        p->pos_amp = l->amp / (w * w);
         p->dof = l->dof;
         p->c = cos(l->phase_rad), p->s = sin(l->phase_rad);
-        p->ch = cos(0.5 * p->w * dt), p->sh = sin(0.5 * p->w * dt);
-        p->cf = cos(p->w * dt), p->sf = sin(p->w * dt);
+        p->ch = cos(0.5 * w * dt), p->sh = sin(0.5 * w * dt);
+        p->cf = cos(w * dt), p->sf = sin(w * dt);
     }
 }
 
@@ -224,7 +226,7 @@ static void pulse_at(const mgi_six_pulse *p, double t, double *a, double *v, dou
     *x = p->amp / w * (tau - sin(w * tau) / w);
 }
 
-static void add_dof(mgi_six_base_motion *m, int dof, double a, double v, double x)
+static inline void add_dof(mgi_six_base_motion *m, int dof, double a, double v, double x)
 {
     if (dof < 3) {
         m->acc_m_s2[dof] += a, m->vel_m_s[dof] += v, m->pos_m[dof] += x;
@@ -243,8 +245,7 @@ void mgi_six_env_eval(const mgi_six_env *e, int stage, mgi_six_base_motion *m)
             c = p->c * p->ch - p->s * p->sh, s = p->s * p->ch + p->c * p->sh;
         else if (stage == 2)
             c = p->c * p->cf - p->s * p->sf, s = p->s * p->cf + p->c * p->sf;
-        double aw = p->amp / p->w;
-        add_dof(m, p->dof, p->amp * c, aw * s, -aw / p->w * c);
+        add_dof(m, p->dof, p->amp * c, p->vel_amp * s, -p->pos_amp * c);
     }
     double t = e->t + 0.5 * e->dt * stage;
     for (size_t k = 0; k < e->spec->n_pulses; k++) {

@@ -5,25 +5,25 @@
 #include <math.h>
 #include <string.h>
 
-static void cross3(const double a[3], const double b[3], double o[3])
+static inline void cross3(const double a[3], const double b[3], double o[3])
 {
     o[0] = a[1] * b[2] - a[2] * b[1];
     o[1] = a[2] * b[0] - a[0] * b[2];
     o[2] = a[0] * b[1] - a[1] * b[0];
 }
 
-static double dot3(const double a[3], const double b[3])
+static inline double dot3(const double a[3], const double b[3])
 {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-static void matvec(const double m[3][3], const double v[3], double o[3])
+static inline void matvec(const double m[3][3], const double v[3], double o[3])
 {
     for (int i = 0; i < 3; i++)
         o[i] = m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2];
 }
 
-static void mattvec(const double m[3][3], const double v[3], double o[3])
+static inline void mattvec(const double m[3][3], const double v[3], double o[3])
 {
     for (int i = 0; i < 3; i++)
         o[i] = m[0][i] * v[0] + m[1][i] * v[1] + m[2][i] * v[2];
@@ -83,6 +83,16 @@ static mgi_status invert_inertia(const double in[3][3], double out[3][3], mgi_er
     return MGI_OK;
 }
 
+static int point_index(mgi_rigid6 *p, const double x[3])
+{
+    for (size_t k = 0; k < p->n_points; k++)
+        if (fabs(p->point[k][0] - x[0]) + fabs(p->point[k][1] - x[1]) +
+                fabs(p->point[k][2] - x[2]) < 1e-12)
+            return (int)k;
+    memcpy(p->point[p->n_points], x, 3 * sizeof(double));
+    return (int)p->n_points++;
+}
+
 mgi_status mgi_rigid6_init(mgi_rigid6 *p, const mgi_six_layout *l, const double *umb_k,
                            const double *umb_c, mgi_error *err)
 {
@@ -99,6 +109,13 @@ mgi_status mgi_rigid6_init(mgi_rigid6 *p, const mgi_six_layout *l, const double 
         p->umb_c[i / 6][i % 6] = c;
         p->has_umbilical |= (k != 0.0 || c != 0.0);
     }
+    for (size_t s = 0; s < l->n_sites; s++)
+        p->site_point[s] = point_index(p, l->site[s].pos_m);
+    for (size_t j = 0; j < l->n_magnets; j++) {
+        const mgi_six_magnet *m = &l->mag[j];
+        p->mag_point[j] = point_index(p, m->pos_m);
+        p->mag_c0[j] = dot3(m->dir, m->pos_m) + m->gap_m;
+    }
     p->min_gap_m = 1e-5;
     return MGI_OK;
 }
@@ -106,8 +123,7 @@ mgi_status mgi_rigid6_init(mgi_rigid6 *p, const mgi_six_layout *l, const double 
 void mgi_rigid6_state_nominal(const mgi_rigid6_base *b, mgi_rigid6_state *s)
 {
     memcpy(s->r, b->pos_m, sizeof s->r);
-    /* q from the base rotation matrix (Shepperd, trace branch suffices for
-     * the small base angles met here; other branches for safety). */
+    /* q from the base rotation matrix (trace branch: base angles are small). */
     const double (*m)[3] = b->rot;
     double tr = m[0][0] + m[1][1] + m[2][2];
     if (tr > 0) {
@@ -120,124 +136,141 @@ void mgi_rigid6_state_nominal(const mgi_rigid6_base *b, mgi_rigid6_state *s)
         s->q[0] = 1, s->q[1] = s->q[2] = s->q[3] = 0;
     }
     memcpy(s->v, b->vel_m_s, sizeof s->v);
-    double wb[3];
-    mattvec(m, b->angvel_rad_s, wb); /* world to body (same as base here) */
-    memcpy(s->w, wb, sizeof s->w);
+    mattvec(m, b->angvel_rad_s, s->w); /* body = base axes at the nominal pose */
 }
 
-/* Everything a force needs about the current payload pose. */
+/* The payload seen from the base: rotation, CG position (base axes) and
+ * every distinct body point rotated into base axes. */
 typedef struct {
-    double rot[3][3];
-    double w_world[3];
+    double rot[3][3];  /* body to world */
+    double rrel[3][3]; /* body to base */
+    double r_b[3];     /* CG relative to the base origin, base axes */
+    double arm[MGI_RIGID6_MAX_POINTS][3];
 } pose_cache;
 
-static void apply(const double f[3], const double arm[3], double force[3], double torque[3])
+static void pose_prepare(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
+                         pose_cache *c)
 {
-    double t[3];
-    cross3(arm, f, t);
-    for (int k = 0; k < 3; k++)
-        force[k] += f[k], torque[k] += t[k];
+    mgi_quat_to_rot(s->q, c->rot);
+    for (int i = 0; i < 3; i++) /* rrel = Rb^T R */
+        for (int j = 0; j < 3; j++)
+            c->rrel[i][j] = b->rot[0][i] * c->rot[0][j] + b->rot[1][i] * c->rot[1][j] +
+                            b->rot[2][i] * c->rot[2][j];
+    double dr[3] = { s->r[0] - b->pos_m[0], s->r[1] - b->pos_m[1], s->r[2] - b->pos_m[2] };
+    mattvec(b->rot, dr, c->r_b);
+    for (size_t k = 0; k < p->n_points; k++)
+        matvec(c->rrel, p->point[k], c->arm[k]);
 }
 
-static void magnet_forces(const mgi_rigid6 *p, const mgi_rigid6_state *s,
-                          const mgi_rigid6_base *b, const pose_cache *c, const double *cur,
+static inline void apply(const double f[3], const double arm[3], double force[3],
+                         double torque[3])
+{
+    force[0] += f[0], force[1] += f[1], force[2] += f[2];
+    torque[0] += arm[1] * f[2] - arm[2] * f[1];
+    torque[1] += arm[2] * f[0] - arm[0] * f[2];
+    torque[2] += arm[0] * f[1] - arm[1] * f[0];
+}
+
+static inline double gap_of(const mgi_rigid6 *p, const pose_cache *c, size_t j)
+{
+    const double *d = p->layout->mag[j].dir, *a = c->arm[p->mag_point[j]];
+    return p->mag_c0[j] - d[0] * (c->r_b[0] + a[0]) - d[1] * (c->r_b[1] + a[1]) -
+           d[2] * (c->r_b[2] + a[2]);
+}
+
+/* Force and torque (base axes) of the magnets. */
+static void magnet_forces(const mgi_rigid6 *p, const pose_cache *c, const double *cur,
                           double force[3], double torque[3])
 {
     const mgi_six_layout *l = p->layout;
+    double fp[MGI_RIGID6_MAX_POINTS][3] = { { 0 } };
     for (size_t j = 0; j < l->n_magnets; j++) {
-        const mgi_six_magnet *m = &l->mag[j];
-        double arm[3], dir[3], pole0[3], pole[3];
-        matvec(c->rot, m->pos_m, arm);
-        matvec(b->rot, m->dir, dir);
-        for (int k = 0; k < 3; k++)
-            pole0[k] = m->pos_m[k] + m->gap_m * m->dir[k];
-        matvec(b->rot, pole0, pole);
-        double h = 0.0;
-        for (int k = 0; k < 3; k++)
-            h += dir[k] * (b->pos_m[k] + pole[k] - s->r[k] - arm[k]);
-        h = fmax(h, p->min_gap_m);
-        double fm = m->kappa_n_m2_per_a2 * cur[j] * cur[j] / (h * h), f[3];
-        for (int k = 0; k < 3; k++)
-            f[k] = fm * dir[k];
-        apply(f, arm, force, torque);
+        double h = gap_of(p, c, j);
+        h = h > p->min_gap_m ? h : p->min_gap_m;
+        double fm = l->mag[j].kappa_n_m2_per_a2 * cur[j] * cur[j] / (h * h);
+        double *f = fp[p->mag_point[j]];
+        const double *d = l->mag[j].dir;
+        f[0] += fm * d[0], f[1] += fm * d[1], f[2] += fm * d[2];
     }
+    for (size_t k = 0; k < p->n_points; k++)
+        apply(fp[k], c->arm[k], force, torque);
 }
 
-/* Penetration and its rate along one site axis; returns the push (>= 0). */
+/* Push of a stop (>= 0) at excursion d with rate dd along its axis. */
 static double stop_push(const mgi_six_layout *l, double d, double dd)
 {
     double lim = 0.5 * l->stroke_m, pen = fabs(d) - lim;
-    if (pen <= 0.0)
-        return 0.0;
     double sg = d > 0 ? 1.0 : -1.0;
-    return fmax(0.0, l->stop_stiffness_n_m * pen + l->stop_damping_n_s_m * dd * sg);
+    double push = l->stop_stiffness_n_m * pen + l->stop_damping_n_s_m * dd * sg;
+    return push > 0.0 ? push : 0.0;
+}
+
+/* Rate of the site point relative to its base point, base axes (the
+ * rotation of the base axes themselves is second order and left out). */
+static void site_rate(const mgi_rigid6_state *s, const mgi_rigid6_base *b, const pose_cache *c,
+                      const double arm_b[3], const double site_pos[3], double out[3])
+{
+    double arm_w[3], w_w[3], t1[3], barm[3], t2[3], dv[3];
+    matvec(b->rot, arm_b, arm_w);
+    matvec(c->rot, s->w, w_w);
+    cross3(w_w, arm_w, t1);
+    matvec(b->rot, site_pos, barm);
+    cross3(b->angvel_rad_s, barm, t2);
+    for (int k = 0; k < 3; k++)
+        dv[k] = s->v[k] + t1[k] - b->vel_m_s[k] - t2[k];
+    mattvec(b->rot, dv, out);
 }
 
 static void stop_forces(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
                         const pose_cache *c, double force[3], double torque[3])
 {
     const mgi_six_layout *l = p->layout;
+    double lim = 0.5 * l->stroke_m;
     for (size_t si = 0; si < l->n_sites; si++) {
-        const mgi_six_site *st = &l->site[si];
-        double arm[3], barm[3], rel[3], vrel[3], t1[3], t2[3];
-        matvec(c->rot, st->pos_m, arm);
-        matvec(b->rot, st->pos_m, barm);
-        cross3(c->w_world, arm, t1);
-        cross3(b->angvel_rad_s, barm, t2);
-        for (int k = 0; k < 3; k++) {
-            rel[k] = s->r[k] + arm[k] - b->pos_m[k] - barm[k];
-            vrel[k] = s->v[k] + t1[k] - b->vel_m_s[k] - t2[k];
-        }
+        const double *arm = c->arm[p->site_point[si]], *pos = l->site[si].pos_m;
+        double rel[3] = { c->r_b[0] + arm[0] - pos[0], c->r_b[1] + arm[1] - pos[1],
+                          c->r_b[2] + arm[2] - pos[2] };
+        if (dot3(rel, rel) <= lim * lim) /* |axis . rel| <= |rel|: no contact */
+            continue;
+        double vrel[3];
+        bool have_rate = false;
         for (int a = 0; a < 3; a++) {
-            double e[3];
-            matvec(b->rot, st->axis[a], e);
-            double d = dot3(e, rel), push = stop_push(l, d, dot3(e, vrel));
-            if (push == 0.0)
+            const double *e = l->site[si].axis[a];
+            double d = dot3(e, rel);
+            if (fabs(d) <= lim)
                 continue;
-            double sg = d > 0 ? -1.0 : 1.0, f[3] = { sg * push * e[0], sg * push * e[1],
-                                                     sg * push * e[2] };
+            if (!have_rate)
+                site_rate(s, b, c, arm, pos, vrel), have_rate = true;
+            double push = stop_push(l, d, dot3(e, vrel)), sg = d > 0 ? -push : push;
+            double f[3] = { sg * e[0], sg * e[1], sg * e[2] };
             apply(f, arm, force, torque);
         }
     }
 }
 
-/* Relative pose in base axes: [dr; dtheta] and its rate. */
-static void relative_pose(const mgi_rigid6_state *s, const mgi_rigid6_base *b,
-                          const pose_cache *c, double e[6], double de[6])
-{
-    double dr[3], dv[3], rel[3][3];
-    for (int k = 0; k < 3; k++)
-        dr[k] = s->r[k] - b->pos_m[k], dv[k] = s->v[k] - b->vel_m_s[k];
-    mattvec(b->rot, dr, e);
-    mattvec(b->rot, dv, de);
-    for (int i = 0; i < 3; i++) /* rel = Rb^T R */
-        for (int j = 0; j < 3; j++)
-            rel[i][j] = b->rot[0][i] * c->rot[0][j] + b->rot[1][i] * c->rot[1][j] +
-                        b->rot[2][i] * c->rot[2][j];
-    e[3] = 0.5 * (rel[2][1] - rel[1][2]);
-    e[4] = 0.5 * (rel[0][2] - rel[2][0]);
-    e[5] = 0.5 * (rel[1][0] - rel[0][1]);
-    double dw[3];
-    for (int k = 0; k < 3; k++)
-        dw[k] = c->w_world[k] - b->angvel_rad_s[k];
-    mattvec(b->rot, dw, de + 3);
-}
-
+/* Umbilical on the relative pose [dr; dtheta] (base axes). */
 static void umbilical(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
                       const pose_cache *c, double force[3], double torque[3])
 {
-    double e[6], de[6], w[6];
-    relative_pose(s, b, c, e, de);
-    for (int i = 0; i < 6; i++) {
-        w[i] = 0.0;
-        for (int j = 0; j < 6; j++)
-            w[i] -= p->umb_k[i][j] * e[j] + p->umb_c[i][j] * de[j];
-    }
-    double fw[3], tw[3];
-    matvec(b->rot, w, fw);
-    matvec(b->rot, w + 3, tw);
+    double e[6], de[6], dv[3], w_w[3], dw[3];
+    memcpy(e, c->r_b, sizeof c->r_b);
+    e[3] = 0.5 * (c->rrel[2][1] - c->rrel[1][2]);
+    e[4] = 0.5 * (c->rrel[0][2] - c->rrel[2][0]);
+    e[5] = 0.5 * (c->rrel[1][0] - c->rrel[0][1]);
+    matvec(c->rot, s->w, w_w);
     for (int k = 0; k < 3; k++)
-        force[k] += fw[k], torque[k] += tw[k];
+        dv[k] = s->v[k] - b->vel_m_s[k], dw[k] = w_w[k] - b->angvel_rad_s[k];
+    mattvec(b->rot, dv, de);
+    mattvec(b->rot, dw, de + 3);
+    for (int i = 0; i < 6; i++) {
+        double w = 0.0;
+        for (int j = 0; j < 6; j++)
+            w -= p->umb_k[i][j] * e[j] + p->umb_c[i][j] * de[j];
+        if (i < 3)
+            force[i] += w;
+        else
+            torque[i - 3] += w;
+    }
 }
 
 void mgi_rigid6_deriv(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
@@ -245,21 +278,20 @@ void mgi_rigid6_deriv(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_
 {
     const mgi_six_layout *l = p->layout;
     pose_cache c;
-    mgi_quat_to_rot(s->q, c.rot);
-    matvec(c.rot, s->w, c.w_world);
-    double force[3] = { l->mass_kg * g[0], l->mass_kg * g[1], l->mass_kg * g[2] };
-    double torque[3] = { 0, 0, 0 };
-    magnet_forces(p, s, b, &c, current_a, force, torque);
-    stop_forces(p, s, b, &c, force, torque);
+    pose_prepare(p, s, b, &c);
+    double fb[3] = { 0, 0, 0 }, tb[3] = { 0, 0, 0 }; /* base axes, about the CG */
+    magnet_forces(p, &c, current_a, fb, tb);
+    stop_forces(p, s, b, &c, fb, tb);
     if (p->has_umbilical)
-        umbilical(p, s, b, &c, force, torque);
+        umbilical(p, s, b, &c, fb, tb);
+    double fw[3], tbody[3], iw[3], gyro[3];
+    matvec(b->rot, fb, fw);
+    mattvec(c.rrel, tb, tbody); /* base to body */
     /* Euler's equations in the body frame. */
-    double tb[3], iw[3], gyro[3];
-    mattvec(c.rot, torque, tb);
     matvec(l->inertia_kg_m2, s->w, iw);
     cross3(s->w, iw, gyro);
     for (int k = 0; k < 3; k++)
-        tb[k] -= gyro[k];
+        tbody[k] -= gyro[k];
     const double *q = s->q, *w = s->w;
     memcpy(ds, s->v, 3 * sizeof(double));
     ds[3] = 0.5 * (-q[1] * w[0] - q[2] * w[1] - q[3] * w[2]);
@@ -267,8 +299,8 @@ void mgi_rigid6_deriv(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_
     ds[5] = 0.5 * (q[0] * w[1] + q[3] * w[0] - q[1] * w[2]);
     ds[6] = 0.5 * (q[0] * w[2] + q[1] * w[1] - q[2] * w[0]);
     for (int k = 0; k < 3; k++)
-        ds[7 + k] = force[k] / l->mass_kg;
-    matvec(p->inv_inertia, tb, ds + 10);
+        ds[7 + k] = fw[k] / l->mass_kg + g[k];
+    matvec(p->inv_inertia, tbody, ds + 10);
 }
 
 static void axpy(const mgi_rigid6_state *s, const double *k, double h, mgi_rigid6_state *o)
@@ -300,45 +332,33 @@ void mgi_rigid6_rk4(const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_rigid6_b
         s->q[i] /= n;
 }
 
+void mgi_rigid6_measure(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
+                        double *gap_m, double *disp_m)
+{
+    const mgi_six_layout *l = p->layout;
+    pose_cache c;
+    pose_prepare(p, s, b, &c);
+    for (size_t j = 0; gap_m && j < l->n_magnets; j++)
+        gap_m[j] = gap_of(p, &c, j);
+    for (size_t si = 0; disp_m && si < l->n_sites; si++) {
+        const double *arm = c.arm[p->site_point[si]], *pos = l->site[si].pos_m;
+        double rel[3] = { c.r_b[0] + arm[0] - pos[0], c.r_b[1] + arm[1] - pos[1],
+                          c.r_b[2] + arm[2] - pos[2] };
+        for (int a = 0; a < 3; a++)
+            disp_m[3 * si + (size_t)a] = dot3(l->site[si].axis[a], rel);
+    }
+}
+
 void mgi_rigid6_gaps(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
                      double *gap_m)
 {
-    const mgi_six_layout *l = p->layout;
-    double rot[3][3];
-    mgi_quat_to_rot(s->q, rot);
-    for (size_t j = 0; j < l->n_magnets; j++) {
-        const mgi_six_magnet *m = &l->mag[j];
-        double arm[3], dir[3], pole0[3], pole[3];
-        matvec(rot, m->pos_m, arm);
-        matvec(b->rot, m->dir, dir);
-        for (int k = 0; k < 3; k++)
-            pole0[k] = m->pos_m[k] + m->gap_m * m->dir[k];
-        matvec(b->rot, pole0, pole);
-        double h = 0.0;
-        for (int k = 0; k < 3; k++)
-            h += dir[k] * (b->pos_m[k] + pole[k] - s->r[k] - arm[k]);
-        gap_m[j] = h;
-    }
+    mgi_rigid6_measure(p, s, b, gap_m, NULL);
 }
 
 void mgi_rigid6_site_disp(const mgi_rigid6 *p, const mgi_rigid6_state *s,
                           const mgi_rigid6_base *b, double *disp_m)
 {
-    const mgi_six_layout *l = p->layout;
-    double rot[3][3];
-    mgi_quat_to_rot(s->q, rot);
-    for (size_t si = 0; si < l->n_sites; si++) {
-        double arm[3], barm[3], rel[3];
-        matvec(rot, l->site[si].pos_m, arm);
-        matvec(b->rot, l->site[si].pos_m, barm);
-        for (int k = 0; k < 3; k++)
-            rel[k] = s->r[k] + arm[k] - b->pos_m[k] - barm[k];
-        for (int a = 0; a < 3; a++) {
-            double e[3];
-            matvec(b->rot, l->site[si].axis[a], e);
-            disp_m[3 * si + (size_t)a] = dot3(e, rel);
-        }
-    }
+    mgi_rigid6_measure(p, s, b, NULL, disp_m);
 }
 
 void mgi_rigid6_pose(const mgi_rigid6_state *s, double dof[6])

@@ -46,6 +46,9 @@ mgi_status mgi_six_sensors_init(mgi_six_sensors *s, const mgi_six_sensor_params 
     double t = 1.0 / rate_hz;
     s->alpha_gap = p->gap.tau_s > 0 ? 1.0 - exp(-t / p->gap.tau_s) : 1.0;
     s->alpha_acc = p->accel.tau_s > 0 ? 1.0 - exp(-t / p->accel.tau_s) : 1.0;
+    s->ideal = s->alpha_gap == 1.0 && s->alpha_acc == 1.0 && p->gap.bias == 0.0 &&
+               p->accel.bias == 0.0 && p->gap.noise_rms == 0.0 && p->accel.noise_rms == 0.0 &&
+               p->gap.bits == 0 && p->accel.bits == 0;
     s->rng = gsl_rng_alloc(gsl_rng_mt19937);
     if (!s->rng)
         return mgi_error_set(err, MGI_ENOMEM, "sensors: cannot allocate the noise generator");
@@ -66,9 +69,10 @@ static double convert(const mgi_six_channel_model *c, gsl_rng *rng, double x)
     if (c->noise_rms > 0.0)
         y += gsl_ran_gaussian_ziggurat(rng, c->noise_rms);
     if (c->bits > 0) {
-        double half = 0.5 * c->range, lsb = c->range / ldexp(1.0, c->bits);
-        y = fmin(fmax(y, -half), half - lsb);
-        y = lsb * floor(y / lsb + 0.5);
+        double half = 0.5 * c->range, lsb = c->range / (double)(1ull << c->bits);
+        y = y < -half ? -half : y > half - lsb ? half - lsb : y;
+        double q = y / lsb; /* round to nearest code; |q| < 2^31 */
+        y = lsb * (double)(long long)(q + (q >= 0 ? 0.5 : -0.5));
     }
     return y;
 }
@@ -80,6 +84,11 @@ void mgi_six_sensors_sample(mgi_six_sensors *s, const double *gap_true, const do
         memcpy(s->gap_state, gap_true, s->n_ch * sizeof(double));
         memcpy(s->acc_state, acc_true, s->n_ch * sizeof(double));
         s->primed = 1;
+    }
+    if (s->ideal) {
+        memcpy(gap_out, gap_true, s->n_ch * sizeof(double));
+        memcpy(acc_out, acc_true, s->n_ch * sizeof(double));
+        return;
     }
     for (size_t c = 0; c < s->n_ch; c++) {
         s->gap_state[c] += s->alpha_gap * (gap_true[c] - s->gap_state[c]);

@@ -7,6 +7,12 @@
 
 #include "mgiso/units.h"
 
+/* fmax without the libm call (no NaN can reach these). */
+static inline double maxd(double a, double b)
+{
+    return a > b ? a : b;
+}
+
 mgi_status mgi_six_scenario_default(mgi_six_scenario *s, mgi_six_layout_kind k, mgi_error *err)
 {
     memset(s, 0, sizeof *s);
@@ -184,7 +190,7 @@ static void track_contacts(run_ctx *r, const double *disp, mgi_six_summary *sum,
         double d = disp[c], pen = fabs(d) - lim;
         bool now = pen > 0.0;
         any |= now;
-        sum->max_penetration_m = fmax(sum->max_penetration_m, pen);
+        sum->max_penetration_m = maxd(sum->max_penetration_m, pen);
         if (now && !r->in_contact[c]) {
             sum->contact_events++;
             if (r->lifted)
@@ -197,7 +203,7 @@ static void track_contacts(run_ctx *r, const double *disp, mgi_six_summary *sum,
         }
         r->in_contact[c] = now;
         if (r->lifted)
-            sum->max_rel_disp_m = fmax(sum->max_rel_disp_m, fabs(d));
+            sum->max_rel_disp_m = maxd(sum->max_rel_disp_m, fabs(d));
     }
     if (!r->lifted && !any) {
         r->lifted = true;
@@ -210,38 +216,43 @@ static void gap_stats(run_ctx *r, mgi_six_summary *sum, double t)
     const mgi_six_layout *l = &r->sc->layout;
     double tol = 0.05 * 0.5 * l->stroke_m, worst = 0.0;
     for (size_t j = 0; j < l->n_magnets; j++)
-        worst = fmax(worst, fabs(r->smp.gap_m[j] - l->mag[j].gap_m));
+        worst = maxd(worst, fabs(r->smp.gap_m[j] - l->mag[j].gap_m));
     if (worst > tol || !r->lifted)
         sum->settle_time_s = NAN;
     else if (isnan(sum->settle_time_s))
         sum->settle_time_s = t;
     if (t >= 0.9 * r->sc->duration_s)
-        sum->max_gap_error_m = fmax(sum->max_gap_error_m, worst);
+        sum->max_gap_error_m = maxd(sum->max_gap_error_m, worst);
 }
 
-static void record(run_ctx *r, const double *v_old, const double *w_old, double dt, double t)
+/* What the summary needs every step: gaps, forces, accelerations. */
+static void record(run_ctx *r, const double *v_old, const double *w_old, const double *w_new,
+                   double dt, double t, double *disp)
 {
     mgi_six_sample *s = &r->smp;
-    double rot[3][3], ww[3];
-    mgi_quat_to_rot(r->x.q, rot);
-    for (int i = 0; i < 3; i++)
-        ww[i] = rot[i][0] * r->x.w[0] + rot[i][1] * r->x.w[1] + rot[i][2] * r->x.w[2];
     s->t_s = t;
-    mgi_rigid6_pose(&r->x, s->payload);
     for (int k = 0; k < 3; k++) {
         s->payload_acc[k] = (r->x.v[k] - v_old[k]) / dt;
-        s->payload_acc[3 + k] = (ww[k] - w_old[k]) / dt;
-        s->base[k] = r->m0.pos_m[k];
-        s->base[3 + k] = r->m0.rot_rad[k];
+        s->payload_acc[3 + k] = (w_new[k] - w_old[k]) / dt;
         s->base_acc[k] = r->m0.acc_m_s2[k];
         s->base_acc[3 + k] = r->m0.angacc_rad_s2[k];
     }
-    mgi_rigid6_gaps(&r->plant, &r->x, &r->b0, s->gap_m);
+    mgi_rigid6_measure(&r->plant, &r->x, &r->b0, s->gap_m, disp); /* disp: for the next step */
     s->n_mag = r->sc->layout.n_magnets;
     for (size_t j = 0; j < s->n_mag; j++) {
         s->current_a[j] = r->cur[j];
-        double h = fmax(s->gap_m[j], r->plant.min_gap_m);
+        double h = maxd(s->gap_m[j], r->plant.min_gap_m);
         s->force_n[j] = r->sc->layout.mag[j].kappa_n_m2_per_a2 * r->cur[j] * r->cur[j] / (h * h);
+    }
+}
+
+/* The poses, only for the samples handed out. */
+static void record_pose(run_ctx *r)
+{
+    mgi_rigid6_pose(&r->x, r->smp.payload);
+    for (int k = 0; k < 3; k++) {
+        r->smp.base[k] = r->m0.pos_m[k];
+        r->smp.base[3 + k] = r->m0.rot_rad[k];
     }
 }
 
@@ -347,31 +358,36 @@ mgi_status mgi_six_run(const mgi_six_scenario *sc, size_t decimate, mgi_six_samp
     r->lifted = !sc->start_on_stops;
     if (r->lifted)
         sum->liftoff_time_s = 0.0;
+    double w_old[3], w_new[3];
+    world_angvel(&r->x, w_new);
+    mgi_rigid6_site_disp(&r->plant, &r->x, &r->b0, disp);
     for (long i = 0; i < n; i++) {
-        double t = (double)i * dt, v_old[3], w_old[3];
+        double t = (double)i * dt, v_old[3];
         mgi_six_gravity_at(&sc->env.gravity, t, r->g);
-        mgi_rigid6_site_disp(&r->plant, &r->x, &r->b0, disp);
         track_contacts(r, disp, sum, t);
         control(r, disp);
         memcpy(v_old, r->x.v, sizeof v_old);
-        world_angvel(&r->x, w_old);
+        memcpy(w_old, w_new, sizeof w_old);
         advance_plant(r, h);
-        record(r, v_old, w_old, dt, t + dt);
+        world_angvel(&r->x, w_new);
+        record(r, v_old, w_old, w_new, dt, t + dt, disp);
         gap_stats(r, sum, t + dt);
         rms_accumulate(r, t + dt);
         double qn = sqrt(r->x.q[0] * r->x.q[0] + r->x.q[1] * r->x.q[1] + r->x.q[2] * r->x.q[2] +
                          r->x.q[3] * r->x.q[3]);
-        sum->max_quat_norm_error = fmax(sum->max_quat_norm_error, fabs(qn - 1.0));
+        sum->max_quat_norm_error = maxd(sum->max_quat_norm_error, fabs(qn - 1.0));
         for (size_t j = 0; j < sc->layout.n_magnets; j++)
-            sum->max_current_a = fmax(sum->max_current_a, r->cur[j]);
+            sum->max_current_a = maxd(sum->max_current_a, r->cur[j]);
         if (r->out.flags & MGI_CTRL_SIX_FAULT_INPUT)
             sum->faults++;
         if (!isfinite(r->x.r[0] + r->x.r[1] + r->x.r[2] + r->x.q[0])) {
             st = mgi_error_set(err, MGI_ENUMERIC, "6-DOF state became non-finite at t = %g s", t);
             goto done;
         }
-        if (cb && decimate > 0 && (size_t)i % decimate == 0)
+        if (cb && decimate > 0 && (size_t)i % decimate == 0) {
+            record_pose(r);
             cb(ctx, &r->smp);
+        }
     }
     for (int k = 0; k < 6; k++) {
         sum->payload_rms[k] = r->n_rms ? sqrt(r->sum_p2[k] / (double)r->n_rms) : 0.0;

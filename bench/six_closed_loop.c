@@ -1,0 +1,106 @@
+/* Benchmark: the 6-DOF closed loop (prototype-9: 9 magnets, 18 sensor
+ * channels) at 5 kHz, and the controller step alone, in both modes.
+ *
+ *   bench_six_closed_loop [SIM_SECONDS]
+ *
+ * Prints simulated seconds per wall second and ns per controller step.
+ * Targets (issue 4): >= 500x real time, coupled step <= 1000 ns. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+#include "mgiso/six_sim.h"
+#include "mgiso/units.h"
+
+/* Process CPU time: the machine may be shared, and CPU time is what one
+ * core spends on the loop. */
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int lab_scenario(mgi_six_scenario *sc, mgi_ctrl_six_mode mode)
+{
+    mgi_error err;
+    if (mgi_six_scenario_default(sc, MGI_SIX_PROTOTYPE_9, &err) ||
+        mgi_six_env_add_sine(&sc->env, 0, 0.01 * MGI_G0_M_S2, 5.0, 0.0, &err) ||
+        mgi_six_env_add_random(&sc->env, 1, 0.005 * MGI_G0_M_S2, 3.0, 30.0, 32, 7, &err)) {
+        fprintf(stderr, "bench: %s\n", err.msg);
+        return 1;
+    }
+    sc->ctrl.mode = mode;
+    sc->sensors.gap.noise_rms = 2e-7;
+    sc->sensors.gap.bits = 16;
+    sc->sensors.accel.noise_rms = 1e-4;
+    sc->sensors.accel.bits = 16;
+    return 0;
+}
+
+static int closed_loop(mgi_ctrl_six_mode mode, double seconds)
+{
+    mgi_six_scenario *sc = malloc(sizeof *sc);
+    mgi_six_summary sum;
+    mgi_error err;
+    if (!sc || lab_scenario(sc, mode))
+        return 1;
+    sc->duration_s = seconds;
+    double t0 = now_s();
+    if (mgi_six_run(sc, 0, NULL, NULL, &sum, &err)) {
+        fprintf(stderr, "bench: %s\n", err.msg);
+        free(sc);
+        return 1;
+    }
+    double wall = now_s() - t0, steps = seconds * (double)sc->ctrl.rate_hz;
+    printf("six closed loop %-11s: %.0f steps in %.3f s CPU: %.0f steps/s, %.0fx real time "
+           "(target >= 500x)\n", mode == MGI_CTRL_SIX_COUPLED ? "coupled" : "independent",
+           steps, wall, steps / wall, seconds / wall);
+    free(sc);
+    return 0;
+}
+
+static int controller_step(mgi_ctrl_six_mode mode)
+{
+    mgi_six_scenario *sc = malloc(sizeof *sc);
+    mgi_ctrl_six *c = malloc(sizeof *c);
+    if (!sc || !c || lab_scenario(sc, mode))
+        return 1;
+    mgi_ctrl_six_params p = sc->ctrl;
+    mgi_six_ctrl_geometry(&sc->layout, &p);
+    if (mgi_ctrl_six_init(c, &p) != MGI_CTRL_OK)
+        return 1;
+    enum { N = 1024, REPS = 2000 };
+    static mgi_real gap[N][MGI_CTRL_SIX_MAX_CH], acc[N][MGI_CTRL_SIX_MAX_CH];
+    for (int i = 0; i < N; i++) /* small, varying inputs: the in-range path */
+        for (size_t k = 0; k < p.n_ch; k++) {
+            gap[i][k] = (mgi_real)(1e-5 * sin(0.01 * i + (double)k));
+            acc[i][k] = (mgi_real)(0.01 * cos(0.02 * i + (double)k) + (k % 3 == 0 ? 9.80665 : 0));
+        }
+    mgi_ctrl_six_out out;
+    double sink = 0, t0 = now_s();
+    for (int r = 0; r < REPS; r++)
+        for (int i = 0; i < N; i++) {
+            mgi_ctrl_six_step(c, gap[i], acc[i], &out);
+            sink += (double)out.current_a[0];
+        }
+    double ns = (now_s() - t0) * 1e9 / ((double)N * REPS);
+    printf("six controller step %-11s: %.0f ns per step (target <= 1000 ns; checksum %.3g)\n",
+           mode == MGI_CTRL_SIX_COUPLED ? "coupled" : "independent", ns, sink);
+    free(sc);
+    free(c);
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    double seconds = argc > 1 ? atof(argv[1]) : 60.0;
+    if (!(seconds > 0)) {
+        fprintf(stderr, "usage: bench_six_closed_loop [SIM_SECONDS > 0]\n");
+        return 2;
+    }
+    int rc = closed_loop(MGI_CTRL_SIX_COUPLED, seconds) || closed_loop(MGI_CTRL_SIX_INDEPENDENT, seconds) ||
+             controller_step(MGI_CTRL_SIX_COUPLED) || controller_step(MGI_CTRL_SIX_INDEPENDENT);
+    return rc;
+}
