@@ -345,19 +345,25 @@ mgi_status mgi_six_layout_check(const mgi_six_layout *l, const double gravity_di
         g = gravity_dir;
     double a[6 * 24], x[24];
     size_t n = wrench_columns(l, g, a);
+    char missing[96] = "";
+    size_t used = 0;
     for (int k = 0; k < 6; k++) {
         for (int sgn = 1; sgn >= -1; sgn -= 2) {
             double b[6] = { 0 };
             b[k] = sgn;
-            if (mgi_six_nnls(a, 6, n, b, x) > 1e-7)
-                return mgi_error_set(err, MGI_EINVAL,
-                                     "layout '%s' cannot produce %c%s %s: no non-negative "
-                                     "combination of its %zu magnet pulls%s gives it (add a "
-                                     "magnet pulling that way, e.g. push-pull-12)",
-                                     l->name, sgn > 0 ? '+' : '-', mgi_six_wrench_names[k],
-                                     g ? "with gravity" : "without gravity", l->n_magnets,
-                                     g ? " and gravity" : "");
+            if (mgi_six_nnls(a, 6, n, b, x) <= 1e-7)
+                continue;
+            int w = snprintf(missing + used, sizeof missing - used, "%s%c%s", used ? ", " : "",
+                             sgn > 0 ? '+' : '-', mgi_six_wrench_names[k]);
+            used += (w > 0 && (size_t)w < sizeof missing - used) ? (size_t)w : 0;
         }
     }
+    if (used)
+        return mgi_error_set(err, MGI_EINVAL,
+                             "layout '%s' cannot produce %s %s: no non-negative combination of "
+                             "its %zu magnet pulls%s gives %s (add magnets pulling that way, "
+                             "e.g. push-pull-12)", l->name, missing,
+                             g ? "with gravity" : "without gravity", l->n_magnets,
+                             g ? " and gravity" : "", strchr(missing, ',') ? "them" : "it");
     return MGI_OK;
 }

@@ -1,0 +1,206 @@
+/* The 6-DOF rigid-body plant against physical laws and hand geometry. */
+#include "test_util.h"
+
+#include <string.h>
+
+#include "mgiso/rigid6.h"
+#include "mgiso/units.h"
+
+static const double g1[3] = { 0, 0, -MGI_G0_M_S2 }, g0[3] = { 0, 0, 0 };
+
+static void setup(mgi_six_layout_kind k, mgi_six_layout *l, mgi_rigid6 *p)
+{
+    mgi_six_geometry g;
+    mgi_error err;
+    mgi_six_geometry_default(&g);
+    assert_int_equal(mgi_six_layout_make(k, &g, l, &err), MGI_OK);
+    assert_int_equal(mgi_rigid6_init(p, l, NULL, NULL, &err), MGI_OK);
+}
+
+static void still_base(mgi_rigid6_base *b)
+{
+    mgi_six_base_motion m;
+    memset(&m, 0, sizeof m);
+    mgi_rigid6_base_prepare(&m, b);
+}
+
+/* Hand: each up magnet carries m g / 3 at h0 = 5 mm, i = h0 sqrt(F/kappa);
+ * opposed tangential magnets at equal current cancel. Acceleration zero. */
+static void static_equilibrium_1g(void **state)
+{
+    (void)state;
+    mgi_six_layout l;
+    mgi_rigid6 p;
+    mgi_rigid6_base b;
+    mgi_rigid6_state s;
+    setup(MGI_SIX_PROTOTYPE_9, &l, &p);
+    still_base(&b);
+    mgi_rigid6_state_nominal(&b, &s);
+    double kappa = 444.822 * 0.003175 * 0.003175 / (4.0 * 4.0);
+    double i_up = 0.005 * sqrt(20.0 * 9.80665 / 3.0 / kappa); /* 2.41495 A */
+    assert_close(i_up, 2.41495, 1e-5, 0);
+    double cur[9], ds[13];
+    for (int j = 0; j < 9; j++)
+        cur[j] = (j % 3 == 0) ? i_up : 1.3;
+    mgi_rigid6_deriv(&p, &s, &b, cur, g1, ds);
+    for (int k = 7; k < 13; k++)
+        assert_close(ds[k], 0.0, 0, 1e-10);
+    /* 10 % more current: upward acceleration (1.21 - 1) g exactly. */
+    for (int j = 0; j < 9; j += 3)
+        cur[j] = 1.1 * i_up;
+    mgi_rigid6_deriv(&p, &s, &b, cur, g1, ds);
+    assert_close(ds[9], 0.21 * 9.80665, 1e-12, 1e-12);
+}
+
+/* Exact gaps: a yaw psi moves the tangential armature by R sin(psi) along
+ * its pull, not R psi; up gaps do not change. */
+static void gaps_exact_geometry(void **state)
+{
+    (void)state;
+    mgi_six_layout l;
+    mgi_rigid6 p;
+    mgi_rigid6_base b;
+    mgi_rigid6_state s;
+    setup(MGI_SIX_PROTOTYPE_9, &l, &p);
+    still_base(&b);
+    mgi_rigid6_state_nominal(&b, &s);
+    double psi = 0.01, gap[9];
+    s.q[0] = cos(psi / 2), s.q[3] = sin(psi / 2);
+    mgi_rigid6_gaps(&p, &s, &b, gap);
+    for (int site = 0; site < 3; site++) {
+        assert_close(gap[3 * site], 0.005, 0, 1e-15);
+        assert_close(gap[3 * site + 1], 0.005 - 0.25 * sin(psi), 0, 1e-15);
+        assert_close(gap[3 * site + 2], 0.005 + 0.25 * sin(psi), 0, 1e-15);
+    }
+    assert_true(fabs(0.25 * sin(psi) - 0.25 * psi) > 1e-8); /* the test can tell */
+    /* Heave 1 mm and roll phi: up gap at the +y site (y = 0.25, z = -0.05)
+     * closes by 1 mm + (0.25 sin phi + 0.05 (1 - cos phi)) (hand). */
+    double phi = 0.004;
+    s.q[0] = cos(phi / 2), s.q[1] = sin(phi / 2), s.q[2] = s.q[3] = 0;
+    s.r[2] = 0.001;
+    mgi_rigid6_gaps(&p, &s, &b, gap);
+    assert_close(gap[0], 0.005 - 0.001 - (0.25 * sin(phi) + 0.05 * (1 - cos(phi))), 0, 1e-15);
+}
+
+/* Torque-free tumbling: world angular momentum and kinetic energy are
+ * conserved (Euler's equations), the quaternion stays unit. */
+static void torque_free_conservation(void **state)
+{
+    (void)state;
+    mgi_six_layout l;
+    mgi_rigid6 p;
+    mgi_rigid6_base b;
+    mgi_rigid6_state s;
+    mgi_six_geometry g;
+    mgi_error err;
+    mgi_six_geometry_default(&g);
+    g.inertia_kg_m2[0] = 0.3, g.inertia_kg_m2[1] = 0.5, g.inertia_kg_m2[2] = 0.8;
+    assert_int_equal(mgi_six_layout_make(MGI_SIX_PROTOTYPE_9, &g, &l, &err), MGI_OK);
+    l.stroke_m = 100.0; /* no stops for this test */
+    assert_int_equal(mgi_rigid6_init(&p, &l, NULL, NULL, &err), MGI_OK);
+    still_base(&b);
+    mgi_rigid6_state_nominal(&b, &s);
+    s.w[0] = 0.3, s.w[1] = 2.0, s.w[2] = 0.2; /* near the unstable middle axis */
+    double cur[9] = { 0 }, rot[3][3], h0[3], e0 = 0;
+    const double in[3] = { 0.3, 0.5, 0.8 };
+    mgi_quat_to_rot(s.q, rot);
+    for (int i = 0; i < 3; i++) {
+        h0[i] = rot[i][0] * in[0] * s.w[0] + rot[i][1] * in[1] * s.w[1] + rot[i][2] * in[2] * s.w[2];
+        e0 += 0.5 * in[i] * s.w[i] * s.w[i];
+    }
+    double maxq = 0;
+    for (int n = 0; n < 20000; n++) { /* 20 s at 1 kHz */
+        mgi_rigid6_rk4(&p, &s, &b, &b, &b, cur, g0, 1e-3);
+        double qn = sqrt(s.q[0] * s.q[0] + s.q[1] * s.q[1] + s.q[2] * s.q[2] + s.q[3] * s.q[3]);
+        maxq = fmax(maxq, fabs(qn - 1));
+    }
+    assert_true(maxq < 1e-14);
+    mgi_quat_to_rot(s.q, rot);
+    double e1 = 0;
+    for (int i = 0; i < 3; i++) {
+        double hi = rot[i][0] * in[0] * s.w[0] + rot[i][1] * in[1] * s.w[1] + rot[i][2] * in[2] * s.w[2];
+        assert_close(hi, h0[i], 1e-7, 1e-9);
+        e1 += 0.5 * in[i] * s.w[i] * s.w[i];
+    }
+    assert_close(e1, e0, 1e-7, 0);
+    /* It did tumble: the body rate moved far from its start. */
+    assert_true(fabs(s.w[1] - 2.0) > 0.1);
+}
+
+/* Drop test: magnets off in 1 g from the nominal pose onto the lower
+ * stops. Energy bound for three equal undamped stops of stiffness k:
+ * m g (L + d) = 3 k d^2 / 2 at the deepest point, L = stroke/2. With
+ * damping the real depth is smaller; at rest it is m g / (3 k). */
+static void drop_onto_stops(void **state)
+{
+    (void)state;
+    mgi_six_layout l;
+    mgi_rigid6 p;
+    mgi_rigid6_base b;
+    mgi_rigid6_state s;
+    setup(MGI_SIX_PROTOTYPE_9, &l, &p);
+    still_base(&b);
+    mgi_rigid6_state_nominal(&b, &s);
+    double cur[9] = { 0 }, disp[9], deepest = 0, lim = 0.5 * l.stroke_m;
+    for (int n = 0; n < 5000; n++) { /* 1 s at 5 kHz */
+        mgi_rigid6_rk4(&p, &s, &b, &b, &b, cur, g1, 2e-4);
+        mgi_rigid6_site_disp(&p, &s, &b, disp);
+        for (int c = 0; c < 9; c += 3)
+            deepest = fmax(deepest, -disp[c] - lim);
+    }
+    double m = 20.0, k = l.stop_stiffness_n_m, w = m * 9.80665;
+    double ds = w / (3 * k), bound = ds + sqrt(ds * ds + 2 * ds * lim);
+    assert_true(deepest > ds);
+    assert_true(deepest <= bound);
+    assert_close(-disp[0] - lim, ds, 1e-3, 1e-9); /* settled on the stops */
+    assert_close(s.v[2], 0.0, 0, 1e-6);
+}
+
+static void inertia_rejected(void **state)
+{
+    (void)state;
+    mgi_six_layout l;
+    mgi_rigid6 p;
+    mgi_error err;
+    setup(MGI_SIX_PROTOTYPE_9, &l, &p);
+    l.inertia_kg_m2[0][1] = 0.1; /* not symmetric */
+    assert_int_equal(mgi_rigid6_init(&p, &l, NULL, NULL, &err), MGI_EINVAL);
+    assert_non_null(strstr(err.msg, "symmetric"));
+    l.inertia_kg_m2[0][1] = 0.0;
+    l.inertia_kg_m2[1][1] = -1.0;
+    assert_int_equal(mgi_rigid6_init(&p, &l, NULL, NULL, &err), MGI_EINVAL);
+    assert_non_null(strstr(err.msg, "positive definite"));
+}
+
+/* Umbilical: a pure stiffness k_z on heave gives the spring force -k dz. */
+static void umbilical_spring(void **state)
+{
+    (void)state;
+    mgi_six_layout l;
+    mgi_rigid6 p;
+    mgi_rigid6_base b;
+    mgi_rigid6_state s;
+    mgi_six_geometry g;
+    mgi_error err;
+    mgi_six_geometry_default(&g);
+    assert_int_equal(mgi_six_layout_make(MGI_SIX_PROTOTYPE_9, &g, &l, &err), MGI_OK);
+    double k[36] = { 0 };
+    k[2 * 7] = 1000.0;
+    assert_int_equal(mgi_rigid6_init(&p, &l, k, NULL, &err), MGI_OK);
+    still_base(&b);
+    mgi_rigid6_state_nominal(&b, &s);
+    s.r[2] = 0.001;
+    double cur[9] = { 0 }, ds[13];
+    mgi_rigid6_deriv(&p, &s, &b, cur, g0, ds);
+    assert_close(ds[9], -1000.0 * 0.001 / 20.0, 1e-12, 0);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(static_equilibrium_1g),   cmocka_unit_test(gaps_exact_geometry),
+        cmocka_unit_test(torque_free_conservation), cmocka_unit_test(drop_onto_stops),
+        cmocka_unit_test(inertia_rejected),        cmocka_unit_test(umbilical_spring),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
