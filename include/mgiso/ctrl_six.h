@@ -88,11 +88,12 @@ typedef struct {
     mgi_real axis_mass[MGI_CTRL_SIX_MAX_CH];
     mgi_real kp[MGI_CTRL_SIX_MAX_CH], kd[MGI_CTRL_SIX_MAX_CH], ki[MGI_CTRL_SIX_MAX_CH];
     /* discrete filter coefficients */
-    mgi_real d_a, d_b, v_a, v_b, g_a, g_b, half_t;
+    mgi_real d_a, d_b, lp_b, v_a, v_b, g_a, g_b, half_t;
     /* state, per axis */
     mgi_real q_prev[MGI_CTRL_SIX_MAX_CH], qd[MGI_CTRL_SIX_MAX_CH], integ[MGI_CTRL_SIX_MAX_CH];
     mgi_real a_prev[MGI_CTRL_SIX_MAX_CH], vb[MGI_CTRL_SIX_MAX_CH], g_est[MGI_CTRL_SIX_MAX_CH];
     mgi_real f_prev[MGI_CTRL_SIX_MAX_CH];
+    mgi_real vb_lp[MGI_CTRL_SIX_MAX_CH], vb_prev[MGI_CTRL_SIX_MAX_CH];
     mgi_real y_good[MGI_CTRL_SIX_MAX_CH], acc_good[MGI_CTRL_SIX_MAX_CH];
     bool primed;
     uint32_t fault_count;

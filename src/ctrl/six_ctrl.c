@@ -60,8 +60,14 @@ static mgi_real axis_law(mgi_ctrl_six *s, size_t i, mgi_real q, mgi_real f, mgi_
         s->g_est[i] = s->g_a * s->g_est[i] - s->g_b * (f + s->f_prev[i]);
     mgi_real g = s->g_est[i], a = f + g;
     s->qd[i] = s->d_a * s->qd[i] + s->d_b * (q - s->q_prev[i]);
-    if (p->base_feedforward)
+    if (p->base_feedforward) {
+        /* The base velocity goes through the same low-pass as the
+         * derivative of q = x - u, so that kd (dq/dt + du/dt) = kd dx/dt
+         * cancels exactly at every frequency (eq 19). */
+        s->vb_prev[i] = s->vb[i];
         s->vb[i] = s->v_a * s->vb[i] + s->v_b * (a + s->a_prev[i]);
+        s->vb_lp[i] = s->d_a * s->vb_lp[i] + s->lp_b * (s->vb[i] + s->vb_prev[i]);
+    }
     mgi_real lim = p->integral_limit_m_s;
     s->integ[i] += s->ki[i] * s->half_t * (q + s->q_prev[i]);
     if (s->integ[i] > lim || s->integ[i] < -lim) {
@@ -71,7 +77,7 @@ static mgi_real axis_law(mgi_ctrl_six *s, size_t i, mgi_real q, mgi_real f, mgi_
     s->q_prev[i] = q;
     s->a_prev[i] = a;
     s->f_prev[i] = f;
-    return -(s->kp[i] * q + s->kd[i] * (s->qd[i] + s->vb[i]) + s->integ[i]) - g;
+    return -(s->kp[i] * q + s->kd[i] * (s->qd[i] + s->vb_lp[i]) + s->integ[i]) - g;
 }
 
 /* Null-space preload of opposed pairs, clip of lone magnets. */
@@ -132,11 +138,17 @@ static void step_coupled(mgi_ctrl_six *s, mgi_ctrl_six_out *out)
             w += s->mass6[i][k] * acc[k];
         out->wrench[i] = w;
     }
+    /* Gaps for the inversion at the middle of the hold interval: the
+     * current is held for a period while the gap moves, and the magnets'
+     * negative stiffness would turn that lag into negative damping. */
+    mgi_real qm[6];
+    for (int k = 0; k < 6; k++)
+        qm[k] = q[k] + s->half_t * s->qd[k];
     for (size_t j = 0; j < p->n_mag; j++) {
         mgi_real fj = 0, dh = 0;
         for (int k = 0; k < 6; k++) {
             fj += s->bpinv[j][k] * out->wrench[k];
-            dh += s->bcol[j][k] * q[k];
+            dh += s->bcol[j][k] * qm[k];
         }
         out->force_n[j] = fj;
         out->gap_est_m[j] = p->mag_gap_m[j] - dh;
@@ -159,7 +171,8 @@ static void step_independent(mgi_ctrl_six *s, mgi_ctrl_six_out *out)
         size_t c = (size_t)s->axis_of_mag[j];
         mgi_real share = s->pair[j] >= 0 ? MGI_R(0.5) : 1;
         out->force_n[j] = s->axis_sign[j] * share * fa[c];
-        out->gap_est_m[j] = p->mag_gap_m[j] - s->axis_sign[j] * s->y_good[c];
+        mgi_real ym = s->y_good[c] + s->half_t * s->qd[c]; /* mid-interval, as coupled */
+        out->gap_est_m[j] = p->mag_gap_m[j] - s->axis_sign[j] * ym;
     }
 }
 

@@ -238,6 +238,7 @@ static void filter_coefficients(mgi_ctrl_six *s)
     /* Tustin: D(s) = wd s/(s + wd), V(s) = 1/(s + wh), L(s) = wg/(s + wg). */
     s->d_a = (k2 - wd) / (k2 + wd);
     s->d_b = wd * k2 / (k2 + wd);
+    s->lp_b = wd / (k2 + wd); /* the derivative's low-pass, for the feedforward */
     s->v_a = (1 - wh * t / 2) / (1 + wh * t / 2);
     s->v_b = (t / 2) / (1 + wh * t / 2);
     s->g_a = (k2 - wg) / (k2 + wg);
@@ -301,6 +302,7 @@ void mgi_ctrl_six_reset(mgi_ctrl_six *s)
     for (size_t i = 0; i < MGI_CTRL_SIX_MAX_CH; i++) {
         s->q_prev[i] = s->qd[i] = s->integ[i] = 0;
         s->a_prev[i] = s->vb[i] = s->g_est[i] = s->f_prev[i] = 0;
+        s->vb_lp[i] = s->vb_prev[i] = 0;
         s->y_good[i] = s->acc_good[i] = 0;
     }
     s->primed = false;
