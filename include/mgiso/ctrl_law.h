@@ -1,0 +1,97 @@
+/* The 1-DOF axis law of TP-2984 eq. (19), with appendix C's payload
+ * feedback. Output: the force command along +axis, in N.
+ *
+ *   F = - K r - c (r' + ff v_b) - Ki Int(r) dt - G_v v_p - G_a a_p
+ *
+ *   r    relative position payload - base along +axis (m), from the gap
+ *   r'   its derivative, filtered: wd s / (s + wd)
+ *   v_b  base velocity from the base accelerometer, drift-free leaky
+ *        integral (ctrl_velocity.h); ff = 1 makes the damping act on the
+ *        INERTIAL payload velocity r' + v_b = x' (eq. 19: c(x'-u') + c u')
+ *   Int  trapezoidal integral of r with clamp and anti-windup: the static
+ *        support in 1 g (the paper's "integral term of the relative
+ *        position"), so the payload floats at r = 0 with no steady error
+ *   v_p, a_p  payload velocity (leaky integral) and acceleration from the
+ *        payload accelerometer, gains G_v (N s/m) and G_a (N s^2/m)
+ *
+ * then optional shaping biquads (e.g. a notch at a structural mode; give
+ * them a positive DC gain so the anti-windup directions hold), then the
+ * clamp [force_min_n, force_max_n]. Gains are physical (N/m, N s/m,
+ * N/(m s), N s/m, N s^2/m) or set by mgi_axis_gains_modal from a corner
+ * frequency and damping ratio: K = m wn^2, c = 2 zeta wn m.
+ *
+ * Inputs used: r when K, c or Ki is nonzero; the base accelerometer when
+ * ff * c is nonzero; the payload accelerometer when G_v or G_a is. A
+ * non-finite used input is replaced by its last good value and flagged. */
+#ifndef MGISO_CTRL_LAW_H
+#define MGISO_CTRL_LAW_H
+
+#include "mgiso/ctrl_biquad.h"
+#include "mgiso/ctrl_fault.h"
+#include "mgiso/ctrl_integrator.h"
+#include "mgiso/ctrl_velocity.h"
+
+#define MGI_AXIS_MAX_SHAPING 2
+
+typedef struct {
+    mgi_real k_n_per_m;     /* K: relative stiffness */
+    mgi_real c_ns_per_m;    /* c: damping on r' (and on v_b through ff) */
+    mgi_real ki_n_per_ms;   /* Ki: integral of relative position, N/(m s) */
+    mgi_real ff_gain;       /* base-velocity feedforward scale: 1 = eq. (19), 0 = off */
+    mgi_real gv_ns_per_m;   /* G_v: payload inertial velocity feedback */
+    mgi_real ga_ns2_per_m;  /* G_a: payload acceleration feedback */
+} mgi_axis_gains;
+
+typedef struct {
+    mgi_real fs_hz;          /* sample rate (> 0) */
+    mgi_axis_gains gains;    /* all >= 0 */
+    mgi_real deriv_hz;       /* derivative filter corner, 0 = fs/10 */
+    mgi_real leak_hz;        /* accelerometer integrators' leak corner (> 0) */
+    mgi_real dcblock_hz;     /* DC block before the leak, 0 = off */
+    mgi_real force_min_n;    /* output clamp, force_min_n < force_max_n */
+    mgi_real force_max_n;    /*   (+-INFINITY allowed) */
+    mgi_real integral_max_n; /* |integral term| <= this (> 0, INFINITY allowed) */
+    unsigned n_shaping;      /* 0 .. MGI_AXIS_MAX_SHAPING */
+    mgi_biquad_coeffs shaping[MGI_AXIS_MAX_SHAPING];
+} mgi_axis_law_params;
+
+typedef struct {
+    mgi_real rel_m;              /* r */
+    mgi_real base_accel_mps2;    /* base accelerometer, along +axis */
+    mgi_real payload_accel_mps2; /* payload accelerometer, along +axis */
+    int sat_dir;                 /* actuator saturation of the previous step (+1/-1/0) */
+} mgi_axis_law_in;
+
+typedef struct {
+    mgi_real force_n;         /* clamped command */
+    mgi_real p_n, d_n, i_n;   /* -K r, -c r', integral term */
+    mgi_real ff_n;            /* -ff c v_b */
+    mgi_real payload_n;       /* -G_v v_p - G_a a_p */
+    mgi_real base_vel_mps;    /* v_b estimate */
+    mgi_real payload_vel_mps; /* v_p estimate */
+    uint32_t flags;           /* MGI_FAULT_* of this step */
+} mgi_axis_law_out;
+
+typedef struct {
+    mgi_axis_law_params p;
+    mgi_biquad deriv;
+    mgi_integrator integ;
+    mgi_velocity_est base_vel, payload_vel;
+    mgi_biquad shaping[MGI_AXIS_MAX_SHAPING];
+    bool use_rel, use_base, use_payload;
+    mgi_real last_rel, last_base, last_payload; /* last good inputs */
+    int clamp_dir;            /* own clamp of the previous step */
+} mgi_axis_law;
+
+/* fs 5 kHz, all gains 0, ff 1, deriv fs/10, leak 0.01 Hz, no DC block, no
+ * clamps, no shaping. */
+void mgi_axis_law_default(mgi_axis_law_params *p);
+/* K = m wn^2, c = 2 zeta wn m, Ki = K 2 pi integral_hz (0 = no integral),
+ * ff = 1, G_v = G_a = 0. mass > 0, fn > 0, zeta >= 0, integral_hz >= 0. */
+mgi_ctrl_status mgi_axis_gains_modal(mgi_real mass_kg, mgi_real fn_hz, mgi_real zeta,
+                                     mgi_real integral_hz, mgi_axis_gains *out);
+mgi_ctrl_status mgi_axis_law_init(mgi_axis_law *s, const mgi_axis_law_params *p);
+void mgi_axis_law_reset(mgi_axis_law *s);
+void mgi_axis_law_step(mgi_axis_law *s, const mgi_axis_law_in *in, mgi_axis_law_out *out);
+
+#endif

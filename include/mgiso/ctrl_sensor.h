@@ -1,0 +1,38 @@
+/* Guard for one raw sensor channel: NaN/Inf and range rejection, stuck
+ * detection.
+ *
+ * A NaN or infinite sample, or one outside [min, max] (when min < max), is
+ * rejected and the last good value returned instead. A reading bit-for-bit
+ * identical for stuck_limit consecutive samples raises STUCK (flag only:
+ * the value is still the best available). A real ADC with noise never
+ * repeats that long; a noiseless simulated sensor does, so stuck detection
+ * is off (0) by default. */
+#ifndef MGISO_CTRL_SENSOR_H
+#define MGISO_CTRL_SENSOR_H
+
+#include "mgiso/ctrl_types.h"
+
+enum {
+    MGI_SENSOR_NANINF = 1u << 0,
+    MGI_SENSOR_RANGE = 1u << 1,
+    MGI_SENSOR_STUCK = 1u << 2
+};
+
+typedef struct {
+    mgi_real min, max;     /* plausible range; min >= max: no range check */
+    uint32_t stuck_limit;  /* 0: no stuck detection */
+    mgi_real initial;      /* value held before the first good sample */
+    mgi_real last_good;
+    mgi_real last_raw;
+    uint32_t same_count;
+    uint32_t flags;        /* MGI_SENSOR_* of this sample */
+} mgi_sensor;
+
+/* initial must be finite; min/max may be +-INFINITY. */
+mgi_ctrl_status mgi_sensor_init(mgi_sensor *s, mgi_real initial, mgi_real min, mgi_real max,
+                                uint32_t stuck_limit);
+void mgi_sensor_reset(mgi_sensor *s);
+/* Returns the accepted value; s->flags says what happened. */
+mgi_real mgi_sensor_step(mgi_sensor *s, mgi_real raw);
+
+#endif
