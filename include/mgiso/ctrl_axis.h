@@ -29,7 +29,8 @@ typedef struct {
     mgi_real gap_sign;       /* +1 or -1 (see above) */
     mgi_real gap_min_m;      /* plausible gap readings; min >= max: no check */
     mgi_real gap_max_m;
-    mgi_real accel_max_mps2; /* |accel| beyond this rejected (> 0, INFINITY = off) */
+    mgi_real accel_max_mps2; /* |accel| beyond this rejected (> 0, INFINITY = off);
+                              * reported with the accelerometer's NANINF bit */
     uint32_t stuck_samples;  /* identical readings flagged stuck (0 = off) */
     mgi_axis_law_params law;
     mgi_actuator_params act;
@@ -45,7 +46,9 @@ typedef struct {
     mgi_real current_a[MGI_ACT_MAX_COILS]; /* coil commands (A) */
     unsigned n_coils;
     mgi_real force_cmd_n;    /* the law's force command */
-    mgi_real force_n;        /* force the limited currents give at the measured gap */
+    mgi_real force_n;        /* force the limited currents give at the measured gap,
+                              * along +axis (single magnet: its total pull,
+                              * bias_force_n included) */
     mgi_real rel_m;          /* r used this step */
     mgi_real base_vel_mps;   /* base velocity estimate */
     uint32_t faults;         /* MGI_FAULT_* of this step */

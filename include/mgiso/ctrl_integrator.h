@@ -7,7 +7,8 @@
  * lower one) an increment that would push further into saturation is
  * dropped, so the integrator never winds up behind an actuator limit; the
  * clamp bounds it whatever the caller says. Non-finite x: rejected, last
- * good sample used, `fault` set. */
+ * good sample used, `fault` set. The first sample after a reset is its own
+ * predecessor, so a constant x integrates to exactly n gain x / fs. */
 #ifndef MGISO_CTRL_INTEGRATOR_H
 #define MGISO_CTRL_INTEGRATOR_H
 
@@ -18,6 +19,7 @@ typedef struct {
     mgi_real y_min, y_max;
     mgi_real y;            /* output (the state) */
     mgi_real last_x;       /* last good input */
+    bool primed;           /* last_x holds a sample (false right after reset) */
     bool fault;            /* this step's input was rejected */
     bool limited;          /* this step was clamped or frozen */
     uint32_t fault_count;

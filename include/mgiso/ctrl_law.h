@@ -20,6 +20,9 @@
  * N/(m s), N s/m, N s^2/m) or set by mgi_axis_gains_modal from a corner
  * frequency and damping ratio: K = m wn^2, c = 2 zeta wn m.
  *
+ * The derivative filter starts in steady state at the first r after reset
+ * (no derivative kick); the velocity estimators start at rest.
+ *
  * Inputs used: r when K, c or Ki is nonzero; the base accelerometer when
  * ff * c is nonzero; the payload accelerometer when G_v or G_a is. A
  * non-finite used input is replaced by its last good value and flagged. */
@@ -81,6 +84,7 @@ typedef struct {
     bool use_rel, use_base, use_payload;
     mgi_real last_rel, last_base, last_payload; /* last good inputs */
     int clamp_dir;            /* own clamp of the previous step */
+    bool primed;              /* the derivative filter has seen a sample */
 } mgi_axis_law;
 
 /* fs 5 kHz, all gains 0, ff 1, deriv fs/10, leak 0.01 Hz, no DC block, no

@@ -20,7 +20,7 @@ enum {
 
 typedef struct {
     mgi_real min, max;     /* plausible range; min >= max: no range check */
-    uint32_t stuck_limit;  /* 0: no stuck detection */
+    uint32_t stuck_limit;  /* identical readings that mean stuck: 0 = off, else >= 2 */
     mgi_real initial;      /* value held before the first good sample */
     mgi_real last_good;
     mgi_real last_raw;

@@ -1,0 +1,91 @@
+/* The 1-DOF axis law of TP-2984 eq. (19) with appendix C feedback. */
+#include "mgiso/ctrl_law.h"
+#include "mgiso/ctrl_math.h"
+
+void mgi_axis_law_reset(mgi_axis_law *s)
+{
+    mgi_biquad_reset(&s->deriv);
+    mgi_integrator_reset(&s->integ, MGI_R(0.0));
+    mgi_velocity_est_reset(&s->base_vel);
+    mgi_velocity_est_reset(&s->payload_vel);
+    for (unsigned k = 0; k < MGI_AXIS_MAX_SHAPING; k++)
+        mgi_biquad_reset(&s->shaping[k]);
+    s->last_rel = MGI_R(0.0);
+    s->last_base = MGI_R(0.0);
+    s->last_payload = MGI_R(0.0);
+    s->clamp_dir = 0;
+    s->primed = false;
+}
+
+/* An input the law uses: non-finite -> last good value and the fault bit. */
+static mgi_real take(bool used, mgi_real x, mgi_real *last, uint32_t bit, uint32_t *flags)
+{
+    if (!used)
+        return MGI_R(0.0);
+    if (!mgi_ctrl_finite(x)) {
+        *flags |= bit;
+        return *last;
+    }
+    *last = x;
+    return x;
+}
+
+static uint32_t state_resets(const mgi_axis_law *s)
+{
+    uint32_t n = s->deriv.state_resets + s->base_vel.dcblock.state_resets +
+                 s->base_vel.leak.state_resets + s->payload_vel.dcblock.state_resets +
+                 s->payload_vel.leak.state_resets;
+    for (unsigned k = 0; k < s->p.n_shaping; k++)
+        n += s->shaping[k].state_resets;
+    return n;
+}
+
+/* Shaping and clamp of the summed force u. */
+static mgi_real finish(mgi_axis_law *s, mgi_real u, uint32_t *flags)
+{
+    for (unsigned k = 0; k < s->p.n_shaping; k++)
+        u = mgi_biquad_step(&s->shaping[k], u);
+    if (!mgi_ctrl_finite(u)) {
+        *flags |= MGI_FAULT_STATE_RESET;
+        u = MGI_R(0.0);
+    }
+    mgi_real f = mgi_clamp(u, s->p.force_min_n, s->p.force_max_n);
+    s->clamp_dir = f < u ? 1 : (f > u ? -1 : 0);
+    if (s->clamp_dir != 0)
+        *flags |= MGI_FAULT_FORCE_SAT;
+    return f;
+}
+
+void mgi_axis_law_step(mgi_axis_law *s, const mgi_axis_law_in *in, mgi_axis_law_out *out)
+{
+    const mgi_axis_gains *g = &s->p.gains;
+    uint32_t flags = 0, resets = state_resets(s);
+    mgi_real r = take(s->use_rel, in->rel_m, &s->last_rel, MGI_FAULT_GAP_NANINF, &flags);
+    mgi_real ab = take(s->use_base, in->base_accel_mps2, &s->last_base,
+                       MGI_FAULT_BASE_NANINF, &flags);
+    mgi_real ap = take(s->use_payload, in->payload_accel_mps2, &s->last_payload,
+                       MGI_FAULT_PAYLOAD_NANINF, &flags);
+    if (!s->primed) {
+        mgi_biquad_reset_to(&s->deriv, r);
+        s->primed = true;
+    }
+    out->base_vel_mps = s->use_base ? mgi_velocity_est_step(&s->base_vel, ab) : MGI_R(0.0);
+    out->payload_vel_mps =
+        s->use_payload ? mgi_velocity_est_step(&s->payload_vel, ap) : MGI_R(0.0);
+    out->p_n = -g->k_n_per_m * r;
+    out->d_n = -g->c_ns_per_m * mgi_biquad_step(&s->deriv, r);
+    out->ff_n = -g->ff_gain * g->c_ns_per_m * out->base_vel_mps;
+    out->payload_n = -g->gv_ns_per_m * out->payload_vel_mps - g->ga_ns2_per_m * ap;
+    int sat = in->sat_dir != 0 ? in->sat_dir : s->clamp_dir;
+    out->i_n = MGI_R(0.0);
+    if (g->ki_n_per_ms != MGI_R(0.0)) {
+        out->i_n = mgi_integrator_step(&s->integ, r, sat);
+        if (s->integ.limited)
+            flags |= MGI_FAULT_INTEGRATOR_SAT;
+    }
+    mgi_real u = out->p_n + out->d_n + out->i_n + out->ff_n + out->payload_n;
+    out->force_n = finish(s, u, &flags);
+    if (state_resets(s) != resets)
+        flags |= MGI_FAULT_STATE_RESET;
+    out->flags = flags;
+}
