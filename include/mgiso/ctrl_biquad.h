@@ -68,7 +68,11 @@ mgi_ctrl_status mgi_biquad_highpass(mgi_real fc_hz, mgi_real q, mgi_real fs_hz,
 mgi_ctrl_status mgi_biquad_notch(mgi_real f0_hz, mgi_real q, mgi_real fs_hz,
                                  mgi_biquad_coeffs *out);
 
-/* First order, prewarped at fc. */
+/* First order. The low- and high-pass are prewarped at fc. The leaky
+ * integrator and the derivative use plain Tustin (K = 2 fs): their job is
+ * to be an accurate integral / derivative in band, and prewarping at the
+ * corner would scale that in-band gain by (w T/2) / tan(w T/2) (0.5% for a
+ * derivative corner at fs/10). */
 /* wc / (s + wc) */
 mgi_ctrl_status mgi_biquad_lowpass1(mgi_real fc_hz, mgi_real fs_hz, mgi_biquad_coeffs *out);
 /* s / (s + wc) */

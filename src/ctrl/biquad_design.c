@@ -95,10 +95,12 @@ static mgi_ctrl_status q_ok(mgi_real q)
 /* Design of w^g (n[0] w^m + n[1] w^(m-1) s + n[2] w^(m-2) s^2) / den(s),
  * with m = 2 and den = s^2 + w/q s + w^2 (second order) or m = 1 and
  * den = s + w (first order, q unused), prewarped at the corner f
- * (0 < f < fs/2). The factor w^g (g = -1, 0, 1) gives the leaky integrator
- * (1/w lowpass) and the derivative (w highpass). */
-static mgi_ctrl_status corner_design(mgi_real f_hz, mgi_real q, mgi_real fs_hz, bool second,
-                                     const double n[3], int g, mgi_biquad_coeffs *out)
+ * (0 < f < fs/2), or plain Tustin when warp is false. The factor w^g
+ * (g = -1, 0, 1) gives the leaky integrator (1/w lowpass) and the
+ * derivative (w highpass). */
+static mgi_ctrl_status warped_design(mgi_real f_hz, mgi_real q, mgi_real fs_hz, bool second,
+                                     const double n[3], int g, bool warp,
+                                     mgi_biquad_coeffs *out)
 {
     mgi_ctrl_status st = corner_ok(f_hz, fs_hz);
     if (st == MGI_CTRL_OK && second)
@@ -125,7 +127,13 @@ static mgi_ctrl_status corner_design(mgi_real f_hz, mgi_real q, mgi_real fs_hz, 
     }
     for (int i = 0; i < 3; i++)
         num[i] *= gain;
-    return design(num, den, (double)fs_hz, (double)f_hz, out);
+    return design(num, den, (double)fs_hz, warp ? (double)f_hz : 0.0, out);
+}
+
+static mgi_ctrl_status corner_design(mgi_real f_hz, mgi_real q, mgi_real fs_hz, bool second,
+                                     const double n[3], int g, mgi_biquad_coeffs *out)
+{
+    return warped_design(f_hz, q, fs_hz, second, n, g, true, out);
 }
 
 static const double n_low[3] = { 1.0, 0.0, 0.0 };
@@ -164,10 +172,10 @@ mgi_ctrl_status mgi_biquad_highpass1(mgi_real fc_hz, mgi_real fs_hz, mgi_biquad_
 mgi_ctrl_status mgi_biquad_leaky_integrator(mgi_real fc_hz, mgi_real fs_hz,
                                             mgi_biquad_coeffs *out)
 {
-    return corner_design(fc_hz, MGI_R(1.0), fs_hz, false, n_low, -1, out);
+    return warped_design(fc_hz, MGI_R(1.0), fs_hz, false, n_low, -1, false, out);
 }
 
 mgi_ctrl_status mgi_biquad_derivative(mgi_real fc_hz, mgi_real fs_hz, mgi_biquad_coeffs *out)
 {
-    return corner_design(fc_hz, MGI_R(1.0), fs_hz, false, n_high1, 1, out);
+    return warped_design(fc_hz, MGI_R(1.0), fs_hz, false, n_high1, 1, false, out);
 }
