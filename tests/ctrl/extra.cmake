@@ -13,3 +13,9 @@ foreach(src ${MGI_CTRL_TESTS})
   set_tests_properties(ctrl/${name}_float PROPERTIES
     ENVIRONMENT "MGI_SRC=${CMAKE_SOURCE_DIR};MGI_BIN=${CMAKE_BINARY_DIR}")
 endforeach()
+
+# The controller step benchmark in float too (bench/ctrl_step.c builds as
+# bench_ctrl_step in double through the top-level bench glob); built on
+# demand by scripts/bench.d/20-ctrl.sh.
+add_executable(bench_ctrl_step_float EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/bench/ctrl_step.c)
+target_link_libraries(bench_ctrl_step_float PRIVATE mgiso_ctrl_float)
