@@ -4,9 +4,40 @@
 #include <string.h>
 
 #include "mgiso/ctrl_six.h"
-#include "mgiso/six_sim.h"
+#include "mgiso/six_layout.h"
+
+/* Built twice (tests/ctrl/extra.cmake): double and MGI_CTRL_FLOAT=1. The
+ * hosted library is always double, so the parameters are filled here from
+ * the (double) layout rather than by mgi_six_ctrl_geometry. */
+#define RT (sizeof(mgi_real) == 4 ? 2e-4 : 1e-9)  /* relative tolerance */
+#define AT (sizeof(mgi_real) == 4 ? 1e-6 : 1e-12) /* absolute, small terms */
 
 static const double kappa = 444.822 * 0.003175 * 0.003175 / 16.0;
+
+static void geometry(const mgi_six_layout *l, mgi_ctrl_six_params *p)
+{
+    p->n_ch = 3 * l->n_sites;
+    p->n_mag = l->n_magnets;
+    for (size_t s = 0; s < l->n_sites; s++)
+        for (int a = 0; a < 3; a++)
+            for (int k = 0; k < 3; k++) {
+                p->ch_pos_m[3 * s + (size_t)a][k] = (mgi_real)l->site[s].pos_m[k];
+                p->ch_dir[3 * s + (size_t)a][k] = (mgi_real)l->site[s].axis[a][k];
+            }
+    for (size_t j = 0; j < l->n_magnets; j++) {
+        for (int k = 0; k < 3; k++) {
+            p->mag_pos_m[j][k] = (mgi_real)l->mag[j].pos_m[k];
+            p->mag_dir[j][k] = (mgi_real)l->mag[j].dir[k];
+        }
+        p->mag_gap_m[j] = (mgi_real)l->mag[j].gap_m;
+        p->mag_kappa[j] = (mgi_real)l->mag[j].kappa_n_m2_per_a2;
+        p->mag_imax_a[j] = (mgi_real)l->mag[j].current_limit_a;
+    }
+    p->mass_kg = (mgi_real)l->mass_kg;
+    for (int i = 0; i < 3; i++)
+        for (int k = 0; k < 3; k++)
+            p->inertia_kg_m2[i][k] = (mgi_real)l->inertia_kg_m2[i][k];
+}
 
 static void params(mgi_ctrl_six_params *p, mgi_six_layout_kind k, mgi_ctrl_six_mode mode,
                    double cg_height)
@@ -18,9 +49,9 @@ static void params(mgi_ctrl_six_params *p, mgi_six_layout_kind k, mgi_ctrl_six_m
     g.cg_height_m = cg_height;
     assert_int_equal(mgi_six_layout_make(k, &g, &l, &err), MGI_OK);
     mgi_ctrl_six_params_default(p);
-    mgi_six_ctrl_geometry(&l, p);
+    geometry(&l, p);
     p->mode = mode;
-    p->gravity_m_s2[2] = -9.80665;
+    p->gravity_m_s2[2] = MGI_R(-9.80665);
 }
 
 /* At the nominal gaps, base still (accelerometers read +1 g up), both
@@ -36,13 +67,13 @@ static void static_support_currents(void **state)
         assert_int_equal(mgi_ctrl_six_init(&c, &p), MGI_CTRL_OK);
         mgi_real gap[9] = { 0 }, acc[9] = { 0 };
         for (int k = 0; k < 9; k += 3)
-            acc[k] = 9.80665; /* specific force of a still base in 1 g */
+            acc[k] = MGI_R(9.80665); /* specific force of a still base in 1 g */
         for (int n = 0; n < 10; n++)
             mgi_ctrl_six_step(&c, gap, acc, &out);
         double up = 0.005 * sqrt(20.0 * 9.80665 / 3.0 / kappa);
         double tan = 0.005 * sqrt(20.0 / kappa); /* bias preload 20 N */
         for (int j = 0; j < 9; j++)
-            assert_close(out.current_a[j], (j % 3 == 0) ? up : tan, 1e-9, 0);
+            assert_close(out.current_a[j], (j % 3 == 0) ? up : tan, RT, 0);
         assert_int_equal(out.flags, 0);
     }
 }
@@ -59,8 +90,8 @@ static void allocation_hand(void **state)
     assert_int_equal(mgi_ctrl_six_init(&c, &p), MGI_CTRL_OK);
     const double want[3] = { -2.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0 };
     for (int s = 0; s < 3; s++) {
-        assert_close(c.bpinv[3 * s][0], 0.0, 0, 1e-12);
-        assert_close(c.bpinv[3 * s + 1][0] - c.bpinv[3 * s + 2][0], want[s], 1e-9, 1e-12);
+        assert_close(c.bpinv[3 * s][0], 0.0, 0, AT);
+        assert_close(c.bpinv[3 * s + 1][0] - c.bpinv[3 * s + 2][0], want[s], RT, AT);
         assert_int_equal(c.pair[3 * s + 1], 3 * s + 2);
         assert_int_equal(c.pair[3 * s], -1);
     }
@@ -70,7 +101,7 @@ static void allocation_hand(void **state)
             double acc = 0;
             for (size_t j = 0; j < p.n_mag; j++)
                 acc += c.bcol[j][i] * c.bpinv[j][k];
-            assert_close(acc, i == k ? 1.0 : 0.0, 0, 1e-10);
+            assert_close(acc, i == k ? 1.0 : 0.0, 0, 100 * AT);
         }
 }
 
@@ -90,12 +121,13 @@ static void pose_estimate(void **state)
         const mgi_real *d = p.ch_dir[ch], *x = p.ch_pos_m[ch];
         double txp[3] = { q[4] * x[2] - q[5] * x[1], q[5] * x[0] - q[3] * x[2],
                           q[3] * x[1] - q[4] * x[0] };
-        gap[ch] = d[0] * (q[0] + txp[0]) + d[1] * (q[1] + txp[1]) + d[2] * (q[2] + txp[2]);
-        acc[ch] = d[2] * 9.80665;
+        gap[ch] = (mgi_real)(d[0] * (q[0] + txp[0]) + d[1] * (q[1] + txp[1]) +
+                             d[2] * (q[2] + txp[2]));
+        acc[ch] = d[2] * MGI_R(9.80665);
     }
     mgi_ctrl_six_step(&c, gap, acc, &out);
     for (int k = 0; k < 6; k++)
-        assert_close(out.pose_est[k], q[k], 1e-9, 1e-15);
+        assert_close(out.pose_est[k], q[k], RT, 1e-3 * AT);
 }
 
 /* Every opposed pair stays at or above its floor, lone magnets never
@@ -108,22 +140,23 @@ static void preload_and_inversion(void **state)
     mgi_ctrl_six c;
     mgi_ctrl_six_out out;
     params(&p, MGI_SIX_PUSH_PULL_12, MGI_CTRL_SIX_COUPLED, 0.05);
-    p.mag_imax_a[0] = 100; /* keep clear of saturation here */
+    p.mag_imax_a[0] = MGI_R(100.0); /* keep clear of saturation here */
     assert_int_equal(mgi_ctrl_six_init(&c, &p), MGI_CTRL_OK);
     unsigned seed = 1;
     for (int n = 0; n < 2000; n++) {
         mgi_real gap[18], acc[18];
         for (int ch = 0; ch < 18; ch++) {
             seed = seed * 1103515245u + 12345u;
-            gap[ch] = 2e-3 * ((double)(seed >> 8) / 16777216.0 - 0.5);
-            acc[ch] = (ch % 3 == 0 ? 9.80665 : 0) + 0.5 * ((double)(seed >> 4 & 0xffff) / 65536.0 - 0.5);
+            gap[ch] = (mgi_real)(2e-3 * ((double)(seed >> 8) / 16777216.0 - 0.5));
+            acc[ch] = (mgi_real)((ch % 3 == 0 ? 9.80665 : 0) +
+                                 0.5 * ((double)(seed >> 4 & 0xffff) / 65536.0 - 0.5));
         }
         mgi_ctrl_six_step(&c, gap, acc, &out);
         for (size_t j = 0; j < p.n_mag; j++) {
-            assert_true(out.force_n[j] >= 0.05 * p.bias_force_n - 1e-9);
+            assert_true(out.force_n[j] >= 0.05 * p.bias_force_n - RT);
             double h = out.gap_est_m[j], i = out.current_a[j];
             if (i < p.mag_imax_a[j])
-                assert_close(kappa * i * i / (h * h), out.force_n[j], 1e-9, 1e-12);
+                assert_close(kappa * i * i / (h * h), out.force_n[j], 10 * RT, AT);
         }
     }
 }
@@ -139,7 +172,8 @@ static void nan_rejected(void **state)
     params(&p, MGI_SIX_PROTOTYPE_9, MGI_CTRL_SIX_COUPLED, 0.05);
     assert_int_equal(mgi_ctrl_six_init(&a, &p), MGI_CTRL_OK);
     assert_int_equal(mgi_ctrl_six_init(&b, &p), MGI_CTRL_OK);
-    mgi_real gap[9] = { 1e-4, 0, 0, 1e-4, 0, 0, 1e-4, 0, 0 }, acc[9] = { 9.80665, 0, 0, 9.80665, 0, 0, 9.80665, 0, 0 };
+    const mgi_real g = MGI_R(9.80665), h = MGI_R(1e-4);
+    mgi_real gap[9] = { h, 0, 0, h, 0, 0, h, 0, 0 }, acc[9] = { g, 0, 0, g, 0, 0, g, 0, 0 };
     mgi_ctrl_six_step(&a, gap, acc, &oa);
     mgi_ctrl_six_step(&b, gap, acc, &ob);
     mgi_real bad[9];
@@ -154,7 +188,7 @@ static void nan_rejected(void **state)
     assert_false(ob.flags & MGI_CTRL_SIX_FAULT_INPUT);
     for (int j = 0; j < 9; j++) {
         assert_true(isfinite(oa.current_a[j]));
-        assert_close(oa.current_a[j], ob.current_a[j], 1e-14, 0);
+        assert_close(oa.current_a[j], ob.current_a[j], RT * 1e-3, 0);
     }
     assert_int_equal(a.fault_count, 1);
 }
@@ -174,14 +208,14 @@ static void singular_geometry(void **state)
     assert_int_equal(mgi_ctrl_six_init(&c, &p), MGI_CTRL_SINGULAR);
     assert_int_equal(c.bad_index, 3);
     params(&p, MGI_SIX_PROTOTYPE_9, MGI_CTRL_SIX_INDEPENDENT, 0.05);
-    p.mag_pos_m[4][0] += 0.01;
+    p.mag_pos_m[4][0] += MGI_R(0.01);
     assert_int_equal(mgi_ctrl_six_init(&c, &p), MGI_CTRL_ARGUMENT_ERROR);
     assert_int_equal(c.bad_index, 4);
     params(&p, MGI_SIX_PROTOTYPE_9, MGI_CTRL_SIX_COUPLED, 0.05);
     p.fn_hz[2] = (mgi_real)NAN;
     assert_int_equal(mgi_ctrl_six_init(&c, &p), MGI_CTRL_NANINF);
     params(&p, MGI_SIX_PROTOTYPE_9, MGI_CTRL_SIX_COUPLED, 0.05);
-    p.integral_hz[0] = 2.0; /* above fn */
+    p.integral_hz[0] = MGI_R(2.0); /* above fn */
     assert_int_equal(mgi_ctrl_six_init(&c, &p), MGI_CTRL_ARGUMENT_ERROR);
 }
 
@@ -195,14 +229,15 @@ static void current_limit(void **state)
     mgi_ctrl_six_out out;
     params(&p, MGI_SIX_PROTOTYPE_9, MGI_CTRL_SIX_COUPLED, 0.05);
     for (int j = 0; j < 9; j++)
-        p.mag_imax_a[j] = 2.0;
+        p.mag_imax_a[j] = MGI_R(2.0);
     assert_int_equal(mgi_ctrl_six_init(&c, &p), MGI_CTRL_OK);
-    mgi_real gap[9] = { 0 }, acc[9] = { 9.80665, 0, 0, 9.80665, 0, 0, 9.80665, 0, 0 };
+    const mgi_real g = MGI_R(9.80665);
+    mgi_real gap[9] = { 0 }, acc[9] = { g, 0, 0, g, 0, 0, g, 0, 0 };
     for (int n = 0; n < 50; n++)
         mgi_ctrl_six_step(&c, gap, acc, &out);
     assert_true(out.flags & MGI_CTRL_SIX_CURRENT_SAT);
     for (int j = 0; j < 9; j += 3)
-        assert_close(out.current_a[j], 2.0, 0, 1e-12);
+        assert_close(out.current_a[j], 2.0, 0, AT);
 }
 
 int main(void)
