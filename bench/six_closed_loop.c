@@ -3,9 +3,11 @@
  *
  *   bench_six_closed_loop [SIM_SECONDS]
  *
- * Prints simulated seconds per wall second and ns per controller step.
+ * Prints simulated seconds per CPU second and ns per controller step, one
+ * "key value" line each (parsed by scripts/bench.d/50-six.sh).
  * Targets (issue 4): >= 500x real time, coupled step <= 1000 ns. */
 #include <math.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
@@ -22,16 +24,20 @@ static double now_s(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static int lab_scenario(mgi_six_scenario *sc, mgi_ctrl_six_mode mode)
+/* The lab isolation test: a 5 Hz sine on x; "noisy" adds 32 random lines
+ * on y and noisy 16-bit sensors (the GSL gaussian per channel dominates). */
+static int lab_scenario(mgi_six_scenario *sc, mgi_ctrl_six_mode mode, bool noisy)
 {
     mgi_error err;
     if (mgi_six_scenario_default(sc, MGI_SIX_PROTOTYPE_9, &err) ||
         mgi_six_env_add_sine(&sc->env, 0, 0.01 * MGI_G0_M_S2, 5.0, 0.0, &err) ||
-        mgi_six_env_add_random(&sc->env, 1, 0.005 * MGI_G0_M_S2, 3.0, 30.0, 32, 7, &err)) {
+        (noisy && mgi_six_env_add_random(&sc->env, 1, 0.005 * MGI_G0_M_S2, 3.0, 30.0, 32, 7, &err))) {
         fprintf(stderr, "bench: %s\n", err.msg);
         return 1;
     }
     sc->ctrl.mode = mode;
+    if (!noisy)
+        return 0;
     sc->sensors.gap.noise_rms = 2e-7;
     sc->sensors.gap.bits = 16;
     sc->sensors.accel.noise_rms = 1e-4;
@@ -39,12 +45,12 @@ static int lab_scenario(mgi_six_scenario *sc, mgi_ctrl_six_mode mode)
     return 0;
 }
 
-static int closed_loop(mgi_ctrl_six_mode mode, double seconds)
+static int closed_loop(mgi_ctrl_six_mode mode, bool noisy, double seconds)
 {
     mgi_six_scenario *sc = malloc(sizeof *sc);
     mgi_six_summary sum;
     mgi_error err;
-    if (!sc || lab_scenario(sc, mode))
+    if (!sc || lab_scenario(sc, mode, noisy))
         return 1;
     sc->duration_s = seconds;
     double t0 = now_s();
@@ -54,8 +60,8 @@ static int closed_loop(mgi_ctrl_six_mode mode, double seconds)
         return 1;
     }
     double wall = now_s() - t0, steps = seconds * (double)sc->ctrl.rate_hz;
-    printf("six closed loop %-11s: %.0f steps in %.3f s CPU: %.0f steps/s, %.0fx real time "
-           "(target >= 500x)\n", mode == MGI_CTRL_SIX_COUPLED ? "coupled" : "independent",
+    printf("six_closed_loop %s %s steps %.0f cpu_s %.3f steps_per_s %.0f realtime_x %.0f\n",
+           mode == MGI_CTRL_SIX_COUPLED ? "coupled" : "independent", noisy ? "noisy" : "ideal",
            steps, wall, steps / wall, seconds / wall);
     free(sc);
     return 0;
@@ -65,7 +71,7 @@ static int controller_step(mgi_ctrl_six_mode mode)
 {
     mgi_six_scenario *sc = malloc(sizeof *sc);
     mgi_ctrl_six *c = malloc(sizeof *c);
-    if (!sc || !c || lab_scenario(sc, mode))
+    if (!sc || !c || lab_scenario(sc, mode, false))
         return 1;
     mgi_ctrl_six_params p = sc->ctrl;
     mgi_six_ctrl_geometry(&sc->layout, &p);
@@ -86,7 +92,7 @@ static int controller_step(mgi_ctrl_six_mode mode)
             sink += (double)out.current_a[0];
         }
     double ns = (now_s() - t0) * 1e9 / ((double)N * REPS);
-    printf("six controller step %-11s: %.0f ns per step (target <= 1000 ns; checksum %.3g)\n",
+    printf("six_controller_step %s ns %.0f checksum %.3g\n",
            mode == MGI_CTRL_SIX_COUPLED ? "coupled" : "independent", ns, sink);
     free(sc);
     free(c);
@@ -100,7 +106,9 @@ int main(int argc, char **argv)
         fprintf(stderr, "usage: bench_six_closed_loop [SIM_SECONDS > 0]\n");
         return 2;
     }
-    int rc = closed_loop(MGI_CTRL_SIX_COUPLED, seconds) || closed_loop(MGI_CTRL_SIX_INDEPENDENT, seconds) ||
+    int rc = closed_loop(MGI_CTRL_SIX_COUPLED, false, seconds) ||
+             closed_loop(MGI_CTRL_SIX_INDEPENDENT, false, seconds) ||
+             closed_loop(MGI_CTRL_SIX_COUPLED, true, seconds) ||
              controller_step(MGI_CTRL_SIX_COUPLED) || controller_step(MGI_CTRL_SIX_INDEPENDENT);
     return rc;
 }

@@ -218,6 +218,8 @@ mgi_status mgi_six_plot_transmissibility(const char *path, const char *title,
     ax.xlabel = "frequency (Hz)";
     ax.ylabel = "|T| (payload DOF / base DOF)";
     ax.logx = ax.logy = true;
+    ax.ymin = 1e-5; /* below: numerical floor of the fit, not coupling */
+    ax.ymax = 10.0;
     mgi_status st = mgi_plot_lines(path, &ax, s, 12, err);
     free(y);
     return st;

@@ -1,0 +1,39 @@
+# Issue 4: the 6-DOF closed loop (prototype-9: 9 magnets, 18 sensor
+# channels, RK4 plant, coupled controller at 5 kHz) and the coupled
+# controller step, beside scipy.signal.lsim of the 12-state linearised
+# closed loop (six decoupled eq (19) DOF) over the same number of samples.
+cmake --build "$BUILD" --target bench_six_closed_loop >/dev/null
+SECONDS_SIM=60
+echo "== 6-DOF closed loop, $SECONDS_SIM s simulated at 5 kHz"
+C=$("$BUILD/bench_six_closed_loop" $SECONDS_SIM)
+echo "$C" | sed 's/^/  /'
+awk '$1 == "six_closed_loop" { printf "  %s/%s: %.0fx real time (target >= 500x)\n", $2, $3, $11 }
+     $1 == "six_controller_step" { printf "  controller step %s: %.0f ns (target <= 1000 ns)\n", $2, $4 }' <<EOF2
+$C
+EOF2
+if /usr/bin/python3 -c 'import scipy.signal' 2>/dev/null; then
+    PEER=$(/usr/bin/python3 - $SECONDS_SIM <<'PY'
+import sys, time, numpy as np
+from scipy import signal
+secs = float(sys.argv[1]); fs = 5000.0; n = int(secs * fs)
+wn, z = 2 * np.pi, 0.7
+# per DOF: x'' = -wn^2 (x - u) - 2 z wn x'  (eq 19), input u; 6 DOF block-diagonal
+a1 = np.array([[0, 1], [-wn**2, -2 * z * wn]]); b1 = np.array([[0], [wn**2]])
+A = np.kron(np.eye(6), a1); B = np.kron(np.eye(6), b1)
+C = np.eye(12); D = np.zeros((12, 6))
+t = np.arange(n) / fs
+u = np.zeros((n, 6)); u[:, 0] = 1e-4 * np.cos(2 * np.pi * 5 * t)
+best = 1e30
+for _ in range(2):
+    t0 = time.perf_counter(); signal.lsim((A, B, C, D), u, t); best = min(best, time.perf_counter() - t0)
+print("scipy_lsim_samples_per_s %.6g" % (n / best))
+PY
+)
+    echo "  $PEER"
+    awk -v p="$(echo "$PEER" | awk '{print $2}')" '$1 == "six_closed_loop" && $2 == "coupled" && $3 == "ideal" {
+        printf "  ratio 6-DOF nonlinear closed loop / scipy lsim of the linear 12-state model: %.2fx samples/s\n", $9 / p }' <<EOF2
+$C
+EOF2
+else
+    echo "  scipy absent (Debian python3-scipy): no peer ratio this run"
+fi
