@@ -84,6 +84,7 @@ typedef struct {
     double ch, sh;     /* rotation by half a step */
     double cf, sf;     /* rotation by a step */
     double amp, vel_amp, pos_amp; /* A, A/w, A/w^2 */
+    double freq_hz;
     int dof;
 } mgi_six_phasor;
 
@@ -98,5 +99,10 @@ void mgi_six_env_start(mgi_six_env *e, const mgi_six_env_spec *spec, double dt);
 /* Base motion at t (stage 0), t + dt/2 (1) or t + dt (2). */
 void mgi_six_env_eval(const mgi_six_env *e, int stage, mgi_six_base_motion *m);
 void mgi_six_env_advance(mgi_six_env *e);
+/* Base velocities (linear, angular) at the current t of the lines below
+ * f_max_hz only: the quasi-steady motion a payload shares at the start,
+ * as opposed to the vibration it is isolated from. */
+void mgi_six_env_slow_velocity(const mgi_six_env *e, double f_max_hz, double vel[3],
+                               double angvel[3]);
 
 #endif

@@ -200,6 +200,7 @@ void mgi_six_env_start(mgi_six_env *e, const mgi_six_env_spec *spec, double dt)
         mgi_six_phasor *p = &e->ph[k];
         double w = MGI_TWO_PI * l->freq_hz;
         p->amp = l->amp;
+        p->freq_hz = l->freq_hz;
         p->vel_amp = l->amp / w;
         p->pos_amp = l->amp / (w * w);
         p->dof = l->dof;
@@ -264,4 +265,20 @@ void mgi_six_env_advance(mgi_six_env *e)
         p->c = c * fix, p->s = s * fix;
     }
     e->t += e->dt;
+}
+
+void mgi_six_env_slow_velocity(const mgi_six_env *e, double f_max_hz, double vel[3],
+                               double angvel[3])
+{
+    for (int k = 0; k < 3; k++)
+        vel[k] = angvel[k] = 0.0;
+    for (size_t k = 0; k < e->n; k++) {
+        const mgi_six_phasor *p = &e->ph[k];
+        if (p->freq_hz >= f_max_hz)
+            continue;
+        if (p->dof < 3)
+            vel[p->dof] += p->vel_amp * p->s;
+        else
+            angvel[p->dof - 3] += p->vel_amp * p->s;
+    }
 }

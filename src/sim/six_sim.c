@@ -140,6 +140,16 @@ static void start_pose(run_ctx *r)
 {
     const mgi_six_scenario *sc = r->sc;
     mgi_rigid6_state_nominal(&r->b0, &r->x);
+    /* The payload starts with the base's quasi-steady velocity only (lines
+     * a decade below the slowest corner): it does not share the vibration
+     * it is there to be isolated from, or it would coast away with the
+     * base's instantaneous vibration velocity. */
+    double fmin = INFINITY, w[3];
+    for (int k = 0; k < 6; k++)
+        fmin = fmin < (double)sc->ctrl.fn_hz[k] ? fmin : (double)sc->ctrl.fn_hz[k];
+    mgi_six_env_slow_velocity(&r->env, 0.1 * fmin, r->x.v, w);
+    for (int i = 0; i < 3; i++) /* body = base axes at the start */
+        r->x.w[i] = r->b0.rot[0][i] * w[0] + r->b0.rot[1][i] * w[1] + r->b0.rot[2][i] * w[2];
     if (!sc->start_on_stops)
         return;
     double gn = sqrt(r->g[0] * r->g[0] + r->g[1] * r->g[1] + r->g[2] * r->g[2]);
