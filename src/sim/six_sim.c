@@ -162,31 +162,28 @@ static void start_pose(run_ctx *r)
         r->x.r[k] += drop * r->g[k] / gn;
 }
 
-/* Accelerometer truth: specific force at each site along its axes. */
+/* Accelerometer truth: specific force at each site along its axes, in
+ * base axes: Rb^T (a - g) + (Rb^T alpha) x p (centripetal terms of the
+ * small base rates left out, second order). */
 static void accel_truth(const run_ctx *r, const mgi_six_base_motion *m, const mgi_rigid6_base *b,
                         double *acc)
 {
     const mgi_six_layout *l = &r->sc->layout;
+    double fw[3], fb[3], ab[3];
+    for (int i = 0; i < 3; i++)
+        fw[i] = m->acc_m_s2[i] - r->g[i];
+    for (int i = 0; i < 3; i++) {
+        fb[i] = b->rot[0][i] * fw[0] + b->rot[1][i] * fw[1] + b->rot[2][i] * fw[2];
+        ab[i] = b->rot[0][i] * m->angacc_rad_s2[0] + b->rot[1][i] * m->angacc_rad_s2[1] +
+                b->rot[2][i] * m->angacc_rad_s2[2];
+    }
     for (size_t s = 0; s < l->n_sites; s++) {
-        double p[3], al[3], a[3];
-        for (int i = 0; i < 3; i++)
-            p[i] = b->rot[i][0] * l->site[s].pos_m[0] + b->rot[i][1] * l->site[s].pos_m[1] +
-                   b->rot[i][2] * l->site[s].pos_m[2];
-        const double *w = m->angacc_rad_s2;
-        al[0] = w[1] * p[2] - w[2] * p[1];
-        al[1] = w[2] * p[0] - w[0] * p[2];
-        al[2] = w[0] * p[1] - w[1] * p[0];
-        for (int i = 0; i < 3; i++)
-            a[i] = m->acc_m_s2[i] + al[i] - r->g[i];
+        const double *p = l->site[s].pos_m;
+        double a[3] = { fb[0] + ab[1] * p[2] - ab[2] * p[1], fb[1] + ab[2] * p[0] - ab[0] * p[2],
+                        fb[2] + ab[0] * p[1] - ab[1] * p[0] };
         for (int ax = 0; ax < 3; ax++) {
-            double v = 0.0;
-            for (int i = 0; i < 3; i++) {
-                double e = b->rot[i][0] * l->site[s].axis[ax][0] +
-                           b->rot[i][1] * l->site[s].axis[ax][1] +
-                           b->rot[i][2] * l->site[s].axis[ax][2];
-                v += e * a[i];
-            }
-            acc[3 * s + (size_t)ax] = v;
+            const double *e = l->site[s].axis[ax];
+            acc[3 * s + (size_t)ax] = e[0] * a[0] + e[1] * a[1] + e[2] * a[2];
         }
     }
 }
