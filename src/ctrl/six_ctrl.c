@@ -23,16 +23,22 @@ static mgi_real r_min(mgi_real a, mgi_real b)
     return a < b ? a : b;
 }
 
+/* isfinite inline: the shared mgi_ctrl_finite is a call per sample. */
+static inline bool finite_sample(mgi_real x)
+{
+    return isfinite(x);
+}
+
 /* Reject non-finite samples: hold the last good value, raise the flag. */
 static uint32_t accept(mgi_ctrl_six *s, const mgi_real *gap, const mgi_real *acc)
 {
     uint32_t flags = 0;
     for (size_t c = 0; c < s->p.n_ch; c++) {
-        if (mgi_ctrl_finite(gap[c]))
+        if (finite_sample(gap[c]))
             s->y_good[c] = gap[c];
         else
             flags |= MGI_CTRL_SIX_FAULT_INPUT;
-        if (mgi_ctrl_finite(acc[c]))
+        if (finite_sample(acc[c]))
             s->acc_good[c] = acc[c];
         else
             flags |= MGI_CTRL_SIX_FAULT_INPUT;

@@ -183,7 +183,9 @@ static void magnet_forces(const mgi_rigid6 *p, const pose_cache *c, const double
                           double force[3], double torque[3])
 {
     const mgi_six_layout *l = p->layout;
-    double fp[MGI_RIGID6_MAX_POINTS][3] = { { 0 } };
+    double fp[MGI_RIGID6_MAX_POINTS][3];
+    for (size_t k = 0; k < p->n_points; k++) /* not the whole array: it is hot */
+        fp[k][0] = fp[k][1] = fp[k][2] = 0.0;
     for (size_t j = 0; j < l->n_magnets; j++) {
         double h = gap_of(p, c, j);
         h = h > p->min_gap_m ? h : p->min_gap_m;
