@@ -33,8 +33,8 @@ typedef struct {
  * control (ctrl defaults), ideal sensors, 1 g lab, 10 s, 1 substep. */
 mgi_status mgi_six_scenario_default(mgi_six_scenario *s, mgi_six_layout_kind k, mgi_error *err);
 
-/* Copies the layout's geometry into controller parameters. */
-void mgi_six_ctrl_geometry(const mgi_six_layout *l, mgi_ctrl_six_params *p);
+/* mgi_six_ctrl_geometry: the layout's geometry as controller parameters. */
+#include "mgiso/six_ctrl_geometry.h"
 
 /* Layout against the gravity profile, sensor geometry, controller
  * parameters, base lines below half the controller rate. One message. */

@@ -4,40 +4,15 @@
 #include <string.h>
 
 #include "mgiso/ctrl_six.h"
+#include "mgiso/six_ctrl_geometry.h"
 #include "mgiso/six_layout.h"
 
-/* Built twice (tests/ctrl/extra.cmake): double and MGI_CTRL_FLOAT=1. The
- * hosted library is always double, so the parameters are filled here from
- * the (double) layout rather than by mgi_six_ctrl_geometry. */
+/* Built twice (tests/ctrl/extra.cmake): double and MGI_CTRL_FLOAT=1; the
+ * inline mgi_six_ctrl_geometry follows this file's mgi_real. */
 #define RT (sizeof(mgi_real) == 4 ? 2e-4 : 1e-9)  /* relative tolerance */
 #define AT (sizeof(mgi_real) == 4 ? 1e-6 : 1e-12) /* absolute, small terms */
 
 static const double kappa = 444.822 * 0.003175 * 0.003175 / 16.0;
-
-static void geometry(const mgi_six_layout *l, mgi_ctrl_six_params *p)
-{
-    p->n_ch = 3 * l->n_sites;
-    p->n_mag = l->n_magnets;
-    for (size_t s = 0; s < l->n_sites; s++)
-        for (int a = 0; a < 3; a++)
-            for (int k = 0; k < 3; k++) {
-                p->ch_pos_m[3 * s + (size_t)a][k] = (mgi_real)l->site[s].pos_m[k];
-                p->ch_dir[3 * s + (size_t)a][k] = (mgi_real)l->site[s].axis[a][k];
-            }
-    for (size_t j = 0; j < l->n_magnets; j++) {
-        for (int k = 0; k < 3; k++) {
-            p->mag_pos_m[j][k] = (mgi_real)l->mag[j].pos_m[k];
-            p->mag_dir[j][k] = (mgi_real)l->mag[j].dir[k];
-        }
-        p->mag_gap_m[j] = (mgi_real)l->mag[j].gap_m;
-        p->mag_kappa[j] = (mgi_real)l->mag[j].kappa_n_m2_per_a2;
-        p->mag_imax_a[j] = (mgi_real)l->mag[j].current_limit_a;
-    }
-    p->mass_kg = (mgi_real)l->mass_kg;
-    for (int i = 0; i < 3; i++)
-        for (int k = 0; k < 3; k++)
-            p->inertia_kg_m2[i][k] = (mgi_real)l->inertia_kg_m2[i][k];
-}
 
 static void params(mgi_ctrl_six_params *p, mgi_six_layout_kind k, mgi_ctrl_six_mode mode,
                    double cg_height)
@@ -49,7 +24,7 @@ static void params(mgi_ctrl_six_params *p, mgi_six_layout_kind k, mgi_ctrl_six_m
     g.cg_height_m = cg_height;
     assert_int_equal(mgi_six_layout_make(k, &g, &l, &err), MGI_OK);
     mgi_ctrl_six_params_default(p);
-    geometry(&l, p);
+    mgi_six_ctrl_geometry(&l, p);
     p->mode = mode;
     p->gravity_m_s2[2] = MGI_R(-9.80665);
 }

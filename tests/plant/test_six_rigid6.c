@@ -24,6 +24,14 @@ static void still_base(mgi_rigid6_base *b)
     mgi_rigid6_base_prepare(&m, b);
 }
 
+/* prototype-9 at the nominal pose over a still base. */
+static void at_rest(mgi_six_layout *l, mgi_rigid6 *p, mgi_rigid6_base *b, mgi_rigid6_state *s)
+{
+    setup(MGI_SIX_PROTOTYPE_9, l, p);
+    still_base(b);
+    mgi_rigid6_state_nominal(b, s);
+}
+
 /* Hand: each up magnet carries m g / 3 at h0 = 5 mm, i = h0 sqrt(F/kappa);
  * opposed tangential magnets at equal current cancel. Acceleration zero. */
 static void static_equilibrium_1g(void **state)
@@ -33,9 +41,7 @@ static void static_equilibrium_1g(void **state)
     mgi_rigid6 p;
     mgi_rigid6_base b;
     mgi_rigid6_state s;
-    setup(MGI_SIX_PROTOTYPE_9, &l, &p);
-    still_base(&b);
-    mgi_rigid6_state_nominal(&b, &s);
+    at_rest(&l, &p, &b, &s);
     double kappa = 444.822 * 0.003175 * 0.003175 / (4.0 * 4.0);
     double i_up = 0.005 * sqrt(20.0 * 9.80665 / 3.0 / kappa); /* 2.41495 A */
     assert_close(i_up, 2.41495, 1e-5, 0);
@@ -61,9 +67,7 @@ static void gaps_exact_geometry(void **state)
     mgi_rigid6 p;
     mgi_rigid6_base b;
     mgi_rigid6_state s;
-    setup(MGI_SIX_PROTOTYPE_9, &l, &p);
-    still_base(&b);
-    mgi_rigid6_state_nominal(&b, &s);
+    at_rest(&l, &p, &b, &s);
     double psi = 0.01, gap[9];
     s.q[0] = cos(psi / 2), s.q[3] = sin(psi / 2);
     mgi_rigid6_gaps(&p, &s, &b, gap);
@@ -138,9 +142,7 @@ static void drop_onto_stops(void **state)
     mgi_rigid6 p;
     mgi_rigid6_base b;
     mgi_rigid6_state s;
-    setup(MGI_SIX_PROTOTYPE_9, &l, &p);
-    still_base(&b);
-    mgi_rigid6_state_nominal(&b, &s);
+    at_rest(&l, &p, &b, &s);
     double cur[9] = { 0 }, disp[9], deepest = 0, lim = 0.5 * l.stroke_m;
     for (int n = 0; n < 5000; n++) { /* 1 s at 5 kHz */
         mgi_rigid6_rk4(&p, &s, &b, &b, &b, cur, g1, 2e-4);
