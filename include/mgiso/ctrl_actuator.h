@@ -71,6 +71,10 @@ typedef struct {
     uint32_t flags;            /* MGI_FAULT_CURRENT_SAT | SLEW | GAP_CLAMP */
 } mgi_actuator_out;
 
+/* Validates p; on failure *culprit (if not NULL) names the parameter and
+ * its accepted range (a string literal), else it is NULL. Added after the
+ * first API publication; init calls it. */
+mgi_ctrl_status mgi_actuator_check(const mgi_actuator_params *p, const char **culprit);
 mgi_ctrl_status mgi_actuator_init(mgi_actuator *a, const mgi_actuator_params *p);
 /* Currents back to rest: 0 (Lorentz), i_b on both coils (pair), the
  * current holding bias_force_n at h0 (single). */

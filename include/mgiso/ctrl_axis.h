@@ -74,6 +74,12 @@ typedef struct {
 /* 5 kHz, gap_sign +1, no range/stuck checks, default law (ctrl_law.h),
  * a Lorentz actuator of 1 N/A with no current or slew limit. */
 void mgi_axis_ctrl_default(mgi_axis_ctrl_params *p);
+/* Validates p (own fields, then law with prefix-free names such as
+ * "leak_hz ...", then actuator) without touching any state; on failure
+ * *culprit (if not NULL) is a string literal naming the parameter and its
+ * accepted range, else NULL. Added after the first API publication: use it
+ * to turn an init failure into a one-line message. */
+mgi_ctrl_status mgi_axis_ctrl_check(const mgi_axis_ctrl_params *p, const char **culprit);
 /* Validates everything; the state is usable only after MGI_CTRL_OK. */
 mgi_ctrl_status mgi_axis_ctrl_init(mgi_axis_ctrl *s, const mgi_axis_ctrl_params *p);
 void mgi_axis_ctrl_reset(mgi_axis_ctrl *s);

@@ -94,6 +94,11 @@ void mgi_axis_law_default(mgi_axis_law_params *p);
  * ff = 1, G_v = G_a = 0. mass > 0, fn > 0, zeta >= 0, integral_hz >= 0. */
 mgi_ctrl_status mgi_axis_gains_modal(mgi_real mass_kg, mgi_real fn_hz, mgi_real zeta,
                                      mgi_real integral_hz, mgi_axis_gains *out);
+/* Validates p without touching any state; on failure *culprit (if not
+ * NULL) names the parameter and its accepted range, e.g. "leak_hz out of
+ * range (0 < leak_hz < fs_hz/2)" (a string literal), else it is NULL.
+ * Added after the first API publication; init calls it. */
+mgi_ctrl_status mgi_axis_law_check(const mgi_axis_law_params *p, const char **culprit);
 mgi_ctrl_status mgi_axis_law_init(mgi_axis_law *s, const mgi_axis_law_params *p);
 void mgi_axis_law_reset(mgi_axis_law *s);
 void mgi_axis_law_step(mgi_axis_law *s, const mgi_axis_law_in *in, mgi_axis_law_out *out);

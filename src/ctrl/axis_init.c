@@ -21,16 +21,45 @@ void mgi_axis_ctrl_default(mgi_axis_ctrl_params *p)
     p->act = act;
 }
 
-static mgi_ctrl_status check(const mgi_axis_ctrl_params *p)
+static mgi_ctrl_status check_own(const mgi_axis_ctrl_params *p, const char **why)
 {
-    if (!mgi_ctrl_finite(p->fs_hz) || !mgi_ctrl_finite(p->gap_nominal_m) ||
-        !mgi_ctrl_finite(p->gap_sign) || p->gap_min_m != p->gap_min_m ||
-        p->gap_max_m != p->gap_max_m || p->accel_max_mps2 != p->accel_max_mps2)
-        return MGI_CTRL_NANINF;
-    if (!(p->fs_hz > MGI_R(0.0)) || (p->gap_sign != MGI_R(1.0) && p->gap_sign != MGI_R(-1.0)) ||
-        !(p->accel_max_mps2 > MGI_R(0.0)) || p->stuck_samples == 1)
-        return MGI_CTRL_ARGUMENT_ERROR;
-    return MGI_CTRL_OK;
+    if (!mgi_ctrl_positive(p->fs_hz))
+        *why = "fs_hz must be finite and > 0";
+    else if (!mgi_ctrl_finite(p->gap_nominal_m))
+        *why = "gap_nominal_m must be finite";
+    else if (p->gap_sign != MGI_R(1.0) && p->gap_sign != MGI_R(-1.0))
+        *why = "gap_sign must be +1 or -1";
+    else if (p->gap_min_m != p->gap_min_m || p->gap_max_m != p->gap_max_m)
+        *why = "gap_min_m and gap_max_m must not be NaN";
+    else if (p->accel_max_mps2 != p->accel_max_mps2 || !(p->accel_max_mps2 > MGI_R(0.0)))
+        *why = "accel_max_mps2 must be > 0 (INFINITY = no check)";
+    else if (p->stuck_samples == 1)
+        *why = "stuck_samples out of range (0 = off, or >= 2)";
+    else
+        return MGI_CTRL_OK;
+    bool nan = p->fs_hz != p->fs_hz || p->gap_nominal_m != p->gap_nominal_m ||
+               p->gap_sign != p->gap_sign || p->gap_min_m != p->gap_min_m ||
+               p->gap_max_m != p->gap_max_m || p->accel_max_mps2 != p->accel_max_mps2;
+    return nan ? MGI_CTRL_NANINF : MGI_CTRL_ARGUMENT_ERROR;
+}
+
+mgi_ctrl_status mgi_axis_ctrl_check(const mgi_axis_ctrl_params *p, const char **culprit)
+{
+    const char *why = NULL;
+    mgi_ctrl_status st = check_own(p, &why);
+    if (st == MGI_CTRL_OK) {
+        /* The sub-blocks run at the controller's rate, whatever they say. */
+        mgi_axis_law_params law = p->law;
+        mgi_actuator_params act = p->act;
+        law.fs_hz = p->fs_hz;
+        act.fs_hz = p->fs_hz;
+        st = mgi_axis_law_check(&law, &why);
+        if (st == MGI_CTRL_OK)
+            st = mgi_actuator_check(&act, &why);
+    }
+    if (culprit)
+        *culprit = st == MGI_CTRL_OK ? NULL : why;
+    return st;
 }
 
 static mgi_ctrl_status init_sensors(mgi_axis_ctrl *s)
@@ -48,7 +77,7 @@ static mgi_ctrl_status init_sensors(mgi_axis_ctrl *s)
 
 mgi_ctrl_status mgi_axis_ctrl_init(mgi_axis_ctrl *s, const mgi_axis_ctrl_params *p)
 {
-    mgi_ctrl_status st = check(p);
+    mgi_ctrl_status st = mgi_axis_ctrl_check(p, NULL);
     if (st != MGI_CTRL_OK)
         return st;
     s->p = *p;

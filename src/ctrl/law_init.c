@@ -40,35 +40,91 @@ mgi_ctrl_status mgi_axis_gains_modal(mgi_real mass_kg, mgi_real fn_hz, mgi_real 
     return MGI_CTRL_OK;
 }
 
-static mgi_ctrl_status check_gains(const mgi_axis_gains *g)
+/* One gain: finite, and >= 0 unless it may have either sign. */
+static mgi_ctrl_status gain_ok(mgi_real v, bool signed_ok, const char *msg, const char **why)
 {
-    const mgi_real v[6] = { g->k_n_per_m, g->c_ns_per_m, g->ki_n_per_ms,
-                            g->ff_gain, g->gv_ns_per_m, g->ga_ns2_per_m };
-    for (unsigned k = 0; k < 6; k++)
-        if (!mgi_ctrl_finite(v[k]))
+    if (mgi_ctrl_finite(v) && (signed_ok || v >= MGI_R(0.0)))
+        return MGI_CTRL_OK;
+    *why = msg;
+    return mgi_ctrl_finite(v) ? MGI_CTRL_ARGUMENT_ERROR : MGI_CTRL_NANINF;
+}
+
+/* (An if-chain, not a table of strings: a pointer table would be a
+ * relocated global, which the core does not have.) */
+static mgi_ctrl_status check_gains(const mgi_axis_gains *g, const char **why)
+{
+    mgi_ctrl_status st;
+    if ((st = gain_ok(g->k_n_per_m, false, "gains.k_n_per_m must be finite and >= 0", why)) ||
+        (st = gain_ok(g->c_ns_per_m, false, "gains.c_ns_per_m must be finite and >= 0", why)) ||
+        (st = gain_ok(g->ki_n_per_ms, false, "gains.ki_n_per_ms must be finite and >= 0", why)) ||
+        (st = gain_ok(g->ff_gain, true, "gains.ff_gain must be finite", why)) ||
+        (st = gain_ok(g->gv_ns_per_m, false, "gains.gv_ns_per_m must be finite and >= 0", why)))
+        return st;
+    return gain_ok(g->ga_ns2_per_m, false, "gains.ga_ns2_per_m must be finite and >= 0", why);
+}
+
+/* A corner f with 0 < f < fs/2, or 0 when zero_ok. */
+static bool corner_ok(mgi_real f, mgi_real fs, bool zero_ok)
+{
+    if (zero_ok && f == MGI_R(0.0))
+        return true;
+    return mgi_ctrl_finite(f) && f > MGI_R(0.0) && f < MGI_R(0.5) * fs;
+}
+
+static mgi_ctrl_status check_filters(const mgi_axis_law_params *p, const char **why)
+{
+    if (!corner_ok(p->deriv_hz, p->fs_hz, true))
+        *why = "deriv_hz out of range (0 = fs_hz/10, or 0 < deriv_hz < fs_hz/2)";
+    else if (!corner_ok(p->leak_hz, p->fs_hz, false))
+        *why = "leak_hz out of range (0 < leak_hz < fs_hz/2)";
+    else if (!corner_ok(p->dcblock_hz, p->fs_hz, true))
+        *why = "dcblock_hz out of range (0 = off, or 0 < dcblock_hz < fs_hz/2)";
+    else if (p->n_shaping > MGI_AXIS_MAX_SHAPING)
+        *why = "n_shaping out of range (0 .. MGI_AXIS_MAX_SHAPING = 2)";
+    else
+        return MGI_CTRL_OK;
+    return MGI_CTRL_ARGUMENT_ERROR;
+}
+
+static mgi_ctrl_status check_limits(const mgi_axis_law_params *p, const char **why)
+{
+    if (p->force_min_n != p->force_min_n || p->force_max_n != p->force_max_n ||
+        !(p->force_min_n < p->force_max_n)) {
+        *why = "force_min_n must be < force_max_n (+-INFINITY allowed, not NaN)";
+        return MGI_CTRL_ARGUMENT_ERROR;
+    }
+    if (p->integral_max_n != p->integral_max_n || !(p->integral_max_n > MGI_R(0.0))) {
+        *why = "integral_max_n must be > 0 (INFINITY allowed, not NaN)";
+        return MGI_CTRL_ARGUMENT_ERROR;
+    }
+    for (unsigned k = 0; k < p->n_shaping && k < MGI_AXIS_MAX_SHAPING; k++) {
+        const mgi_biquad_coeffs *c = &p->shaping[k];
+        if (!mgi_ctrl_finite(c->b0) || !mgi_ctrl_finite(c->b1) || !mgi_ctrl_finite(c->b2) ||
+            !mgi_ctrl_finite(c->a1) || !mgi_ctrl_finite(c->a2)) {
+            *why = "shaping coefficients must be finite";
             return MGI_CTRL_NANINF;
-    for (unsigned k = 0; k < 6; k++)
-        if (k != 3 && v[k] < MGI_R(0.0))
-            return MGI_CTRL_ARGUMENT_ERROR;
+        }
+    }
     return MGI_CTRL_OK;
 }
 
-static mgi_ctrl_status check_limits(const mgi_axis_law_params *p)
+mgi_ctrl_status mgi_axis_law_check(const mgi_axis_law_params *p, const char **culprit)
 {
-    if (p->force_min_n != p->force_min_n || p->force_max_n != p->force_max_n ||
-        p->integral_max_n != p->integral_max_n)
-        return MGI_CTRL_NANINF;
-    if (!(p->force_min_n < p->force_max_n) || !(p->integral_max_n > MGI_R(0.0)))
-        return MGI_CTRL_ARGUMENT_ERROR;
-    if (p->n_shaping > MGI_AXIS_MAX_SHAPING)
-        return MGI_CTRL_ARGUMENT_ERROR;
-    for (unsigned k = 0; k < p->n_shaping; k++) {
-        const mgi_biquad_coeffs *c = &p->shaping[k];
-        if (!mgi_ctrl_finite(c->b0) || !mgi_ctrl_finite(c->b1) || !mgi_ctrl_finite(c->b2) ||
-            !mgi_ctrl_finite(c->a1) || !mgi_ctrl_finite(c->a2))
-            return MGI_CTRL_NANINF;
+    const char *why = "";
+    mgi_ctrl_status st = MGI_CTRL_OK;
+    if (!mgi_ctrl_finite(p->fs_hz) || !(p->fs_hz > MGI_R(0.0))) {
+        why = "fs_hz must be finite and > 0";
+        st = mgi_ctrl_finite(p->fs_hz) ? MGI_CTRL_ARGUMENT_ERROR : MGI_CTRL_NANINF;
     }
-    return MGI_CTRL_OK;
+    if (st == MGI_CTRL_OK)
+        st = check_gains(&p->gains, &why);
+    if (st == MGI_CTRL_OK)
+        st = check_filters(p, &why);
+    if (st == MGI_CTRL_OK)
+        st = check_limits(p, &why);
+    if (culprit)
+        *culprit = st == MGI_CTRL_OK ? NULL : why;
+    return st;
 }
 
 static mgi_ctrl_status design_filters(mgi_axis_law *s)
@@ -96,13 +152,7 @@ static mgi_ctrl_status design_filters(mgi_axis_law *s)
 
 mgi_ctrl_status mgi_axis_law_init(mgi_axis_law *s, const mgi_axis_law_params *p)
 {
-    if (!mgi_ctrl_finite(p->fs_hz))
-        return MGI_CTRL_NANINF;
-    if (!(p->fs_hz > MGI_R(0.0)))
-        return MGI_CTRL_ARGUMENT_ERROR;
-    mgi_ctrl_status st = check_gains(&p->gains);
-    if (st == MGI_CTRL_OK)
-        st = check_limits(p);
+    mgi_ctrl_status st = mgi_axis_law_check(p, NULL);
     if (st != MGI_CTRL_OK)
         return st;
     s->p = *p;

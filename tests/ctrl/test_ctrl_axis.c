@@ -241,8 +241,24 @@ static void test_rejects(void **st)
     mgi_axis_ctrl_default(&p);
     p.fs_hz = MGI_R(800.0); /* default leak 0.01 Hz, derivative fs/10: still fine */
     assert_int_equal(mgi_axis_ctrl_init(&c, &p), MGI_CTRL_OK);
+    const char *why = "unset";
+    assert_int_equal(mgi_axis_ctrl_check(&p, &why), MGI_CTRL_OK);
+    assert_null(why);
+    /* law.fs_hz says 5 kHz, but the controller's 800 Hz rules: 400 Hz is Nyquist. */
     p.law.leak_hz = MGI_R(400.0);
     assert_int_equal(mgi_axis_ctrl_init(&c, &p), MGI_CTRL_ARGUMENT_ERROR);
+    assert_int_equal(mgi_axis_ctrl_check(&p, &why), MGI_CTRL_ARGUMENT_ERROR);
+    assert_string_equal(why, "leak_hz out of range (0 < leak_hz < fs_hz/2)");
+    mgi_axis_ctrl_default(&p);
+    p.act.kind = MGI_ACT_MAGNET_SINGLE;
+    p.act.kappa_n_m2_per_a2 = 1;
+    p.act.gap0_m = (mgi_real)NAN;
+    assert_int_equal(mgi_axis_ctrl_check(&p, &why), MGI_CTRL_NANINF);
+    assert_string_equal(why, "gap0_m must be finite and > 0");
+    mgi_axis_ctrl_default(&p);
+    p.gap_sign = 0;
+    assert_int_equal(mgi_axis_ctrl_check(&p, &why), MGI_CTRL_ARGUMENT_ERROR);
+    assert_string_equal(why, "gap_sign must be +1 or -1");
 }
 
 int main(void)

@@ -231,6 +231,15 @@ static void test_rejects(void **st)
     p = params(1, 0, 0);
     p.fs_hz = 0;
     assert_int_equal(mgi_axis_law_init(&s, &p), MGI_CTRL_ARGUMENT_ERROR);
+    const char *why = NULL;
+    p = params(1, 0, 0);
+    p.gains.gv_ns_per_m = -2;
+    assert_int_equal(mgi_axis_law_check(&p, &why), MGI_CTRL_ARGUMENT_ERROR);
+    assert_string_equal(why, "gains.gv_ns_per_m must be finite and >= 0");
+    p = params(1, 0, 0);
+    p.integral_max_n = 0;
+    assert_int_equal(mgi_axis_law_check(&p, &why), MGI_CTRL_ARGUMENT_ERROR);
+    assert_string_equal(why, "integral_max_n must be > 0 (INFINITY allowed, not NaN)");
 }
 
 int main(void)
