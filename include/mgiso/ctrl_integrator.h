@@ -8,7 +8,9 @@
  * dropped, so the integrator never winds up behind an actuator limit; the
  * clamp bounds it whatever the caller says. Non-finite x: rejected, last
  * good sample used, `fault` set. The first sample after a reset is its own
- * predecessor, so a constant x integrates to exactly n gain x / fs. */
+ * predecessor, so a constant x integrates to exactly n gain x / fs. The
+ * sum is compensated (Kahan), so in float increments far below the
+ * resolution of y still add up. */
 #ifndef MGISO_CTRL_INTEGRATOR_H
 #define MGISO_CTRL_INTEGRATOR_H
 
@@ -18,6 +20,7 @@ typedef struct {
     mgi_real half_gain_dt; /* gain * T / 2 */
     mgi_real y_min, y_max;
     mgi_real y;            /* output (the state) */
+    mgi_real comp;         /* Kahan compensation of y (added after first publication) */
     mgi_real last_x;       /* last good input */
     bool primed;           /* last_x holds a sample (false right after reset) */
     bool fault;            /* this step's input was rejected */

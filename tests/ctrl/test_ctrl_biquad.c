@@ -173,14 +173,18 @@ static void test_dc_gains(void **st)
     double wc = 2.0 * TEST_PI * 5.0, y = 0.0;
     assert_int_equal(mgi_biquad_leaky_integrator(MGI_R(5.0), (mgi_real)FS, &c), MGI_CTRL_OK);
     mgi_biquad_init(&f, &c);
-    for (int n = 0; n < 20000; n++)
+    for (int n = 0; n < 7000; n++) /* two blocks */
+        y = (double)mgi_biquad_step(&f, MGI_R(2.0));
+    for (int n = 0; n < 13000; n++)
         y = (double)mgi_biquad_step(&f, MGI_R(2.0));
     assert_close(y, 2.0 / wc, TOL(1e-9, 1e-4), 0.0);
     assert_int_equal(mgi_biquad_derivative(MGI_R(200.0), (mgi_real)FS, &c), MGI_CTRL_OK);
     assert_close((double)mgi_biquad_dc_gain(&c), 0.0, 0.0, TOL(1e-12, 1e-5));
     mgi_biquad_init(&f, &c);
-    for (int n = 0; n < 2000; n++)
-        y = (double)mgi_biquad_step(&f, (mgi_real)(0.3 * n / FS)); /* ramp 0.3 /s */
+    for (int n = 0; n < 700; n++) /* ramp 0.3 /s, two blocks */
+        y = (double)mgi_biquad_step(&f, (mgi_real)(0.3 * n / FS));
+    for (int n = 700; n < 2000; n++)
+        y = (double)mgi_biquad_step(&f, (mgi_real)(0.3 * n / FS));
     assert_close(y, 0.3, TOL(1e-9, 1e-3), 0.0);
     assert_int_equal(mgi_biquad_highpass1(MGI_R(5.0), (mgi_real)FS, &c), MGI_CTRL_OK);
     assert_close((double)mgi_biquad_dc_gain(&c), 0.0, 0.0, TOL(1e-12, 1e-6));

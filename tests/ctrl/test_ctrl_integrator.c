@@ -87,6 +87,19 @@ static void test_antiwindup(void **st)
     assert_true(run(&aw, 1.0, -1, 100) > 0.09);
 }
 
+/* Increments far below the resolution of y (1e-9 on 100: half an ulp of
+ * 100 is 3.8e-6 in float) still add up: 1e6 of them make 1e-3. */
+static void test_small_increments(void **st)
+{
+    (void)st;
+    mgi_integrator s;
+    mgi_real big = (mgi_real)INFINITY;
+    assert_int_equal(mgi_integrator_init(&s, 1, (mgi_real)FS, -big, big, 100), MGI_CTRL_OK);
+    double y = run(&s, 1e-6, 0, 500000);
+    y = run(&s, 1e-6, 0, 500000);
+    assert_close(y, 100.001, 0.0, TOL(1e-10, 1e-5));
+}
+
 static void test_naninf_and_params(void **st)
 {
     (void)st;
@@ -116,6 +129,7 @@ int main(void)
         cmocka_unit_test(test_hand_ramps),
         cmocka_unit_test(test_clamp_and_recovery),
         cmocka_unit_test(test_antiwindup),
+        cmocka_unit_test(test_small_increments),
         cmocka_unit_test(test_naninf_and_params),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
