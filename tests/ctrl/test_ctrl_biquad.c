@@ -52,7 +52,8 @@ static void test_lowpass_identity(void **st)
 {
     (void)st;
     mgi_biquad_coeffs c;
-    assert_int_equal(mgi_biquad_lowpass(MGI_R(100.0), MGI_R(0.7071), (mgi_real)FS, &c), MGI_CTRL_OK);
+    assert_int_equal(mgi_biquad_lowpass(MGI_R(100.0), MGI_R(0.7071), (mgi_real)FS, &c),
+                     MGI_CTRL_OK);
     check_identity(&c, 100.0, lowpass_c, 2.0 * TEST_PI * 100.0, 0.7071);
     /* At fc the continuous gain is exactly q: the prewarp keeps it. */
     assert_close(cabs(ctest_biquad_h(&c, 2.0 * TEST_PI * 100.0 / FS)), 0.7071, TOL(1e-10, 1e-4),
@@ -120,7 +121,8 @@ static void test_simulated_response(void **st)
     enum { N = 5000 };
     static double x[2 * N], y[2 * N];
     mgi_biquad_coeffs c;
-    assert_int_equal(mgi_biquad_lowpass(MGI_R(100.0), MGI_R(0.7071), (mgi_real)FS, &c), MGI_CTRL_OK);
+    assert_int_equal(mgi_biquad_lowpass(MGI_R(100.0), MGI_R(0.7071), (mgi_real)FS, &c),
+                     MGI_CTRL_OK);
     static const double freqs[] = { 10.0, 60.0, 100.0, 250.0, 900.0 };
     for (size_t j = 0; j < sizeof freqs / sizeof freqs[0]; j++) {
         double w = 2.0 * TEST_PI * freqs[j] / FS;
@@ -242,7 +244,8 @@ static void test_design_rejects(void **st)
 {
     (void)st;
     mgi_biquad_coeffs c;
-    assert_int_equal(mgi_biquad_lowpass(MGI_R(2500.0), 1, (mgi_real)FS, &c), MGI_CTRL_ARGUMENT_ERROR);
+    assert_int_equal(mgi_biquad_lowpass(MGI_R(2500.0), 1, (mgi_real)FS, &c),
+                     MGI_CTRL_ARGUMENT_ERROR);
     assert_int_equal(mgi_biquad_lowpass(MGI_R(0.0), 1, (mgi_real)FS, &c), MGI_CTRL_ARGUMENT_ERROR);
     assert_int_equal(mgi_biquad_lowpass(10, 0, (mgi_real)FS, &c), MGI_CTRL_ARGUMENT_ERROR);
     assert_int_equal(mgi_biquad_notch(10, (mgi_real)NAN, (mgi_real)FS, &c), MGI_CTRL_NANINF);

@@ -130,7 +130,8 @@ static void test_exact_vs_linear_small(void **st)
     mgi_magnet m = proto();
     double ib = 2.0, h0 = 0.003175;
     mgi_ctrl_pair p = pair_of(&m, ib, h0);
-    double ki = (double)mgi_ctrl_pair_current_gain(&p), kneg = (double)mgi_ctrl_pair_neg_stiffness(&p);
+    double ki = (double)mgi_ctrl_pair_current_gain(&p);
+    double kneg = (double)mgi_ctrl_pair_neg_stiffness(&p);
     double fb = mgi_magnet_force_n(&m, ib, h0);
     double e = 1e-3, x = e * h0, f = 0.5 * e * fb;
     mgi_real ip, in;
