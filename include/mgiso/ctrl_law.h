@@ -6,8 +6,12 @@
  *   r    relative position payload - base along +axis (m), from the gap
  *   r'   its derivative, filtered: wd s / (s + wd)
  *   v_b  base velocity from the base accelerometer, drift-free leaky
- *        integral (ctrl_velocity.h); ff = 1 makes the damping act on the
- *        INERTIAL payload velocity r' + v_b = x' (eq. 19: c(x'-u') + c u')
+ *        integral (ctrl_velocity.h), passed through the derivative's own
+ *        low-pass wd / (s + wd); ff = 1 makes the damping act on the
+ *        INERTIAL payload velocity r' + v_b = x' (eq. 19: c(x'-u') + c u').
+ *        The shared low-pass makes the two terms c LP (s r + v_b), so u'
+ *        cancels at every frequency; an unfiltered v_b would leave
+ *        c s^2 U / wd, a transmissibility floor c / (m wd).
  *   Int  trapezoidal integral of r with clamp and anti-windup: the static
  *        support in 1 g (the paper's "integral term of the relative
  *        position"), so the payload floats at r = 0 with no steady error
@@ -68,7 +72,7 @@ typedef struct {
 typedef struct {
     mgi_real force_n;         /* clamped command */
     mgi_real p_n, d_n, i_n;   /* -K r, -c r', integral term */
-    mgi_real ff_n;            /* -ff c v_b */
+    mgi_real ff_n;            /* -ff c LP(v_b) */
     mgi_real payload_n;       /* -G_v v_p - G_a a_p */
     mgi_real base_vel_mps;    /* v_b estimate */
     mgi_real payload_vel_mps; /* v_p estimate */
@@ -78,6 +82,7 @@ typedef struct {
 typedef struct {
     mgi_axis_law_params p;
     mgi_biquad deriv;
+    mgi_biquad ff_lp;         /* wd / (s + wd) on v_b (added after first publication) */
     mgi_integrator integ;
     mgi_velocity_est base_vel, payload_vel;
     mgi_biquad shaping[MGI_AXIS_MAX_SHAPING];

@@ -5,6 +5,7 @@
 void mgi_axis_law_reset(mgi_axis_law *s)
 {
     mgi_biquad_reset(&s->deriv);
+    mgi_biquad_reset(&s->ff_lp);
     mgi_integrator_reset(&s->integ, MGI_R(0.0));
     mgi_velocity_est_reset(&s->base_vel);
     mgi_velocity_est_reset(&s->payload_vel);
@@ -32,9 +33,9 @@ static mgi_real take(bool used, mgi_real x, mgi_real *last, uint32_t bit, uint32
 
 static uint32_t state_resets(const mgi_axis_law *s)
 {
-    uint32_t n = s->deriv.state_resets + s->base_vel.dcblock.state_resets +
-                 s->base_vel.leak.state_resets + s->payload_vel.dcblock.state_resets +
-                 s->payload_vel.leak.state_resets;
+    uint32_t n = s->deriv.state_resets + s->ff_lp.state_resets +
+                 s->base_vel.dcblock.state_resets + s->base_vel.leak.state_resets +
+                 s->payload_vel.dcblock.state_resets + s->payload_vel.leak.state_resets;
     for (unsigned k = 0; k < s->p.n_shaping; k++)
         n += s->shaping[k].state_resets;
     return n;
@@ -74,7 +75,10 @@ void mgi_axis_law_step(mgi_axis_law *s, const mgi_axis_law_in *in, mgi_axis_law_
         s->use_payload ? mgi_velocity_est_step(&s->payload_vel, ap) : MGI_R(0.0);
     out->p_n = -g->k_n_per_m * r;
     out->d_n = -g->c_ns_per_m * mgi_biquad_step(&s->deriv, r);
-    out->ff_n = -g->ff_gain * g->c_ns_per_m * out->base_vel_mps;
+    if (s->use_base)
+        out->ff_n = -g->ff_gain * g->c_ns_per_m * mgi_biquad_step(&s->ff_lp, out->base_vel_mps);
+    else
+        out->ff_n = MGI_R(0.0);
     out->payload_n = -g->gv_ns_per_m * out->payload_vel_mps - g->ga_ns2_per_m * ap;
     int sat = in->sat_dir != 0 ? in->sat_dir : s->clamp_dir;
     out->i_n = MGI_R(0.0);

@@ -133,8 +133,15 @@ static mgi_ctrl_status design_filters(mgi_axis_law *s)
     mgi_real ki = p->gains.ki_n_per_ms, fd = p->deriv_hz;
     if (fd == MGI_R(0.0))
         fd = p->fs_hz / MGI_R(10.0);
-    mgi_biquad_coeffs d;
+    /* The feedforward's low-pass has the derivative's pole exactly: both
+     * plain Tustin, so D(z) = [2 fs (1 - 1/z)/(1 + 1/z)] LP(z). */
+    mgi_real wd = MGI_CTRL_TWO_PI * fd;
+    const mgi_real lp_num[3] = { wd, MGI_R(0.0), MGI_R(0.0) }, lp_den[3] = { wd, MGI_R(1.0),
+                                                                            MGI_R(0.0) };
+    mgi_biquad_coeffs d, lp;
     mgi_ctrl_status st = mgi_biquad_derivative(fd, p->fs_hz, &d);
+    if (st == MGI_CTRL_OK)
+        st = mgi_biquad_design_s(lp_num, lp_den, p->fs_hz, MGI_R(0.0), &lp);
     if (st == MGI_CTRL_OK)
         st = mgi_velocity_est_init(&s->base_vel, p->leak_hz, p->dcblock_hz, p->fs_hz);
     if (st == MGI_CTRL_OK)
@@ -145,6 +152,7 @@ static mgi_ctrl_status design_filters(mgi_axis_law *s)
     if (st != MGI_CTRL_OK)
         return st;
     mgi_biquad_init(&s->deriv, &d);
+    mgi_biquad_init(&s->ff_lp, &lp);
     for (unsigned k = 0; k < MGI_AXIS_MAX_SHAPING; k++)
         mgi_biquad_init(&s->shaping[k], &p->shaping[k < p->n_shaping ? k : 0]);
     return MGI_CTRL_OK;

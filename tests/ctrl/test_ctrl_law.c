@@ -72,9 +72,10 @@ static void test_pid_terms(void **st)
 /* Eq. (19): c (x' - u') + c u' = c x'. A payload fixed in inertial space
  * (x = 0) over a base moving u = U sin(w t) sees r = -u and a_b = -w^2 U
  * sin(w t): the damping and feedforward terms must cancel, leaving only the
- * filters' residual c U |D(jW) + w^2 L(jW)| with D = wd jW/(jW + wd) and
- * L = 1/(jW + wl) at the Tustin frequency W. Without feedforward the
- * damping force is the full c w U. */
+ * filters' residual c U |D(jW) + w^2 L(jW) P(jW)| with D = wd jW/(jW + wd),
+ * the feedforward's low-pass P = wd/(jW + wd) and L = 1/(jW + wl) at the
+ * Tustin frequency W: about c U wl, the leak's share. Without feedforward
+ * the damping force is the full c w U. */
 static double residual(double ff, double f_hz, double *expect)
 {
     double c = 40.0, U = 1e-3, w = 2.0 * TEST_PI * f_hz, fd = 500.0, fl = 0.01;
@@ -95,7 +96,8 @@ static double residual(double ff, double f_hz, double *expect)
     }
     double W = 2.0 * FS * tan(w / FS / 2.0), wd = 2.0 * TEST_PI * fd, wl = 2.0 * TEST_PI * fl;
     double complex D = wd * I * W / (I * W + wd), L = 1.0 / (I * W + wl);
-    *expect = c * U * cabs(D + ff * w * w * L);
+    double complex P = wd / (I * W + wd);
+    *expect = c * U * cabs(D + ff * w * w * L * P);
     return cabs(ctest_fit(y, N, SETTLE, w / FS));
 }
 
@@ -105,7 +107,7 @@ static void test_feedforward_inertial_damping(void **st)
     double expect, full = 40.0 * 2.0 * TEST_PI * 5.0 * 1e-3;
     double r_ff = residual(1.0, 5.0, &expect);
     assert_close(r_ff, expect, 0.05, TOL(0.0, 2e-4 * full));
-    assert_true(r_ff < 0.015 * full);
+    assert_true(r_ff < 0.003 * full); /* c U wl / (c w U) = 0.2 % */
     double r_no = residual(0.0, 5.0, &expect);
     assert_close(r_no, expect, TOL(1e-3, 2e-3), 0.0);
     assert_close(r_no, full, 0.01, 0.0);
