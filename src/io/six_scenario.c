@@ -191,6 +191,24 @@ static mgi_status read_custom(const mgi_cfg *c, const config_setting_t *g,
     return MGI_OK;
 }
 
+/* One number (every DOF), six (the diagonal) or 36 (the full 6x6 matrix,
+ * row-major) into out[36]. */
+static mgi_status matrix6(const mgi_cfg *c, const config_setting_t *g, const char *name,
+                          mgi_range r, double out[36], mgi_error *err)
+{
+    double v[36];
+    size_t n = 0;
+    TRY(mgi_cfg_number_list(c, g, name, r, false, v, 36, &n, err));
+    if (n == 0)
+        return MGI_OK;
+    if (n != 1 && n != 6 && n != 36)
+        return mgi_cfg_fail(c, config_setting_get_member(g, name), err,
+                            "must hold 1, 6 (diagonal) or 36 (6x6 row-major) numbers");
+    for (int i = 0; i < 36; i++)
+        out[i] = n == 36 ? v[i] : (i % 7 == 0 ? v[n == 1 ? 0 : i / 7] : 0.0);
+    return MGI_OK;
+}
+
 static mgi_status read_umbilical(const mgi_cfg *c, const config_setting_t *g,
                                  mgi_six_scenario *sc, mgi_error *err)
 {
@@ -198,14 +216,10 @@ static mgi_status read_umbilical(const mgi_cfg *c, const config_setting_t *g,
     if (!g)
         return MGI_OK;
     TRY(mgi_cfg_check_known(c, g, known, err));
-    mgi_real k[6] = { 0 }, d[6] = { 0 };
-    TRY(per_dof(c, g, "stiffness", MGI_RANGE_CLOSED(0, 1e7, "0..1e7 N/m or N m/rad"), k, err));
-    TRY(per_dof(c, g, "damping", MGI_RANGE_CLOSED(0, 1e6, "0..1e6 N s/m or N m s/rad"), d, err));
-    for (int i = 0; i < 6; i++) {
-        sc->umb_k[i * 7] = (double)k[i];
-        sc->umb_c[i * 7] = (double)d[i];
-    }
-    return MGI_OK;
+    TRY(matrix6(c, g, "stiffness", MGI_RANGE_CLOSED(-1e7, 1e7, "|k| <= 1e7 N/m, N/rad, N m/m, N m/rad"),
+                sc->umb_k, err));
+    return matrix6(c, g, "damping", MGI_RANGE_CLOSED(-1e6, 1e6, "|c| <= 1e6 (N, N m) s per (m, rad)"),
+                   sc->umb_c, err);
 }
 
 static mgi_status read_sixdof(const mgi_cfg *c, const config_setting_t *g, mgi_six_scenario *sc,

@@ -115,6 +115,25 @@ static void setting_errors(void **state)
                  "mass_kg", ":1:");
 }
 
+/* Umbilical: one number fills the diagonal, 36 the whole matrix. */
+static void umbilical_matrix(void **state)
+{
+    (void)state;
+    mgi_six_scenario *sc = malloc(sizeof *sc);
+    mgi_error err;
+    const char *p = write_cfg("sixdof = { layout = \"prototype-9\";\n"
+                              "  umbilical = { stiffness = 100.0; damping = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0]; }; };\n");
+    assert_int_equal(mgi_six_scenario_load(p, sc, &err), MGI_OK);
+    unlink(p);
+    for (int i = 0; i < 36; i++) {
+        assert_close(sc->umb_k[i], i % 7 == 0 ? 100.0 : 0.0, 0, 0);
+        assert_close(sc->umb_c[i], i % 7 == 0 ? 1.0 + i / 7 : 0.0, 0, 0);
+    }
+    free(sc);
+    expect_error("sixdof = { layout = \"prototype-9\"; umbilical = { stiffness = [1.0, 2.0, 3.0, 4.0]; }; };\n",
+                 "umbilical.stiffness", "36");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -122,6 +141,7 @@ int main(void)
         cmocka_unit_test(layout_errors),
         cmocka_unit_test(singular_sensors),
         cmocka_unit_test(setting_errors),
+        cmocka_unit_test(umbilical_matrix),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
