@@ -69,6 +69,12 @@ typedef struct {
     mgi_real deriv_hz;            /* corner of the filtered derivative */
     mgi_real bias_force_n;        /* preload of each opposed pair */
     mgi_real integral_limit_m_s;  /* anti-windup clamp on wi wn^2 int q, m/s^2 */
+    /* Optional payload accelerometers on the same channels (appendix C):
+     * acceleration feedback a_k -= beta_k * (payload DOF acceleration),
+     * which adds beta m to the apparent mass (fn / sqrt(1 + beta)).
+     * 0 <= beta < 1: the accelerometers see the force of the held
+     * currents, so the sampled force loop has a pole at z = -beta. */
+    mgi_real accel_fb_beta[6];
 } mgi_ctrl_six_params;
 
 /* Sensible defaults: coupled, 5 kHz, 1 Hz / 0.7 / 0.1 Hz integral on every
@@ -95,6 +101,7 @@ typedef struct {
     mgi_real f_prev[MGI_CTRL_SIX_MAX_CH];
     mgi_real vb_lp[MGI_CTRL_SIX_MAX_CH], vb_prev[MGI_CTRL_SIX_MAX_CH];
     mgi_real y_good[MGI_CTRL_SIX_MAX_CH], acc_good[MGI_CTRL_SIX_MAX_CH];
+    mgi_real pacc_good[MGI_CTRL_SIX_MAX_CH];
     bool primed;
     uint32_t fault_count;
     int bad_index; /* after a failed init: DOF or magnet/channel concerned */
@@ -119,6 +126,12 @@ void mgi_ctrl_six_reset(mgi_ctrl_six *s);
 /* gap_m[n_ch], accel_m_s2[n_ch] (specific force). */
 void mgi_ctrl_six_step(mgi_ctrl_six *s, const mgi_real *gap_m, const mgi_real *accel_m_s2,
                        mgi_ctrl_six_out *out);
+/* The same with payload accelerometers: payload_accel_m_s2[n_ch], specific
+ * force at the same points along the same axes, or NULL for none. Used
+ * only where accel_fb_beta is non-zero (coupled: per DOF; independent:
+ * beta[0] on every axis). */
+void mgi_ctrl_six_step_pa(mgi_ctrl_six *s, const mgi_real *gap_m, const mgi_real *accel_m_s2,
+                          const mgi_real *payload_accel_m_s2, mgi_ctrl_six_out *out);
 
 /* Gauss-Jordan inverse of an n x n row-major matrix (n <= 6), partial
  * pivoting. Returns false and *bad = the column without a pivot when the

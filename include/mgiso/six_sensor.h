@@ -25,6 +25,8 @@ typedef struct {
 
 typedef struct {
     mgi_six_channel_model gap, accel;
+    bool payload_accel_on;               /* payload accelerometers fitted */
+    mgi_six_channel_model payload_accel; /* on the payload, site axes */
 } mgi_six_sensor_params;
 
 typedef struct {
@@ -32,6 +34,8 @@ typedef struct {
     size_t n_ch;
     double alpha_gap, alpha_acc; /* lag update factors; 1 = no lag */
     double gap_state[MGI_SIX_MAX_CHANNELS], acc_state[MGI_SIX_MAX_CHANNELS];
+    double pacc_state[MGI_SIX_MAX_CHANNELS], alpha_pacc;
+    int pacc_primed;
     gsl_rng *rng;
     int primed;
     bool ideal; /* no lag, bias, noise or ADC: copy through */
@@ -45,5 +49,7 @@ void mgi_six_sensors_free(mgi_six_sensors *s);
 /* One sample of every channel from the true values. */
 void mgi_six_sensors_sample(mgi_six_sensors *s, const double *gap_true, const double *acc_true,
                             double *gap_out, double *acc_out);
+/* The payload accelerometers (when fitted). */
+void mgi_six_sensors_sample_payload(mgi_six_sensors *s, const double *pacc_true, double *out);
 
 #endif

@@ -30,9 +30,16 @@ static inline bool finite_sample(mgi_real x)
 }
 
 /* Reject non-finite samples: hold the last good value, raise the flag. */
-static uint32_t accept(mgi_ctrl_six *s, const mgi_real *gap, const mgi_real *acc)
+static uint32_t accept(mgi_ctrl_six *s, const mgi_real *gap, const mgi_real *acc,
+                       const mgi_real *pacc)
 {
     uint32_t flags = 0;
+    for (size_t c = 0; pacc && c < s->p.n_ch; c++) {
+        if (finite_sample(pacc[c]))
+            s->pacc_good[c] = pacc[c];
+        else
+            flags |= MGI_CTRL_SIX_FAULT_INPUT;
+    }
     for (size_t c = 0; c < s->p.n_ch; c++) {
         if (finite_sample(gap[c]))
             s->y_good[c] = gap[c];
@@ -121,7 +128,20 @@ static void invert(const mgi_ctrl_six *s, mgi_ctrl_six_out *out)
     }
 }
 
-static void step_coupled(mgi_ctrl_six *s, mgi_ctrl_six_out *out)
+/* Payload DOF acceleration from the payload accelerometers (specific
+ * force plus the gravity the axis law uses), times beta. */
+static mgi_real payload_feedback(const mgi_ctrl_six *s, int k, bool have)
+{
+    mgi_real beta = s->p.accel_fb_beta[k];
+    if (!have || beta == 0)
+        return 0;
+    mgi_real fp = 0;
+    for (size_t c = 0; c < s->p.n_ch; c++)
+        fp += s->cpinv[k][c] * s->pacc_good[c];
+    return beta * (fp + s->g_est[k]);
+}
+
+static void step_coupled(mgi_ctrl_six *s, bool have_pa, mgi_ctrl_six_out *out)
 {
     const mgi_ctrl_six_params *p = &s->p;
     mgi_real q[6], f[6], acc[6];
@@ -136,6 +156,7 @@ static void step_coupled(mgi_ctrl_six *s, mgi_ctrl_six_out *out)
     for (int k = 0; k < 6; k++) {
         mgi_real g = k < 3 ? p->gravity_m_s2[k] : 0;
         acc[k] = axis_law(s, (size_t)k, q[k], f[k], g, &out->flags);
+        acc[k] -= payload_feedback(s, k, have_pa);
         out->pose_est[k] = q[k];
     }
     for (int i = 0; i < 6; i++) {
@@ -161,15 +182,17 @@ static void step_coupled(mgi_ctrl_six *s, mgi_ctrl_six_out *out)
     }
 }
 
-static void step_independent(mgi_ctrl_six *s, mgi_ctrl_six_out *out)
+static void step_independent(mgi_ctrl_six *s, bool have_pa, mgi_ctrl_six_out *out)
 {
     const mgi_ctrl_six_params *p = &s->p;
-    mgi_real fa[MGI_CTRL_SIX_MAX_CH];
+    mgi_real fa[MGI_CTRL_SIX_MAX_CH], beta = have_pa ? p->accel_fb_beta[0] : 0;
     for (size_t c = 0; c < p->n_ch; c++) {
         const mgi_real *d = p->ch_dir[c];
         mgi_real g = d[0] * p->gravity_m_s2[0] + d[1] * p->gravity_m_s2[1] +
                      d[2] * p->gravity_m_s2[2];
-        fa[c] = s->axis_mass[c] * axis_law(s, c, s->y_good[c], s->acc_good[c], g, &out->flags);
+        mgi_real a = axis_law(s, c, s->y_good[c], s->acc_good[c], g, &out->flags);
+        a -= beta * (s->pacc_good[c] + s->g_est[c]);
+        fa[c] = s->axis_mass[c] * a;
     }
     for (int k = 0; k < 6; k++)
         out->pose_est[k] = out->wrench[k] = 0;
@@ -185,11 +208,18 @@ static void step_independent(mgi_ctrl_six *s, mgi_ctrl_six_out *out)
 void mgi_ctrl_six_step(mgi_ctrl_six *s, const mgi_real *gap_m, const mgi_real *accel_m_s2,
                        mgi_ctrl_six_out *out)
 {
-    out->flags = accept(s, gap_m, accel_m_s2);
+    mgi_ctrl_six_step_pa(s, gap_m, accel_m_s2, NULL, out);
+}
+
+void mgi_ctrl_six_step_pa(mgi_ctrl_six *s, const mgi_real *gap_m, const mgi_real *accel_m_s2,
+                          const mgi_real *payload_accel_m_s2, mgi_ctrl_six_out *out)
+{
+    out->flags = accept(s, gap_m, accel_m_s2, payload_accel_m_s2);
+    bool have_pa = payload_accel_m_s2 != NULL;
     if (s->p.mode == MGI_CTRL_SIX_COUPLED)
-        step_coupled(s, out);
+        step_coupled(s, have_pa, out);
     else
-        step_independent(s, out);
+        step_independent(s, have_pa, out);
     s->primed = true;
     preload(s, out->force_n, &out->flags);
     invert(s, out);

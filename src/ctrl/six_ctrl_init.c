@@ -94,7 +94,8 @@ static bool params_finite(const mgi_ctrl_six_params *p)
            mgi_ctrl_finite(p->rate_hz) && mgi_ctrl_finite(p->mass_kg) &&
            mgi_ctrl_finite(p->axis_mass_kg) && mgi_ctrl_finite(p->gravity_estimate_hz) &&
            mgi_ctrl_finite(p->base_highpass_hz) && mgi_ctrl_finite(p->deriv_hz) &&
-           mgi_ctrl_finite(p->bias_force_n) && mgi_ctrl_finite(p->integral_limit_m_s);
+           mgi_ctrl_finite(p->bias_force_n) && mgi_ctrl_finite(p->integral_limit_m_s) &&
+           finite_n(p->accel_fb_beta, 6);
 }
 
 static bool params_in_range(const mgi_ctrl_six_params *p)
@@ -110,7 +111,8 @@ static bool params_in_range(const mgi_ctrl_six_params *p)
         return false;
     for (int k = 0; k < 6; k++)
         if (!(p->fn_hz[k] > 0 && p->fn_hz[k] < nyq / 10) || !(p->zeta[k] > 0) ||
-            !(p->integral_hz[k] >= 0 && p->integral_hz[k] < p->fn_hz[k]))
+            !(p->integral_hz[k] >= 0 && p->integral_hz[k] < p->fn_hz[k]) ||
+            !(p->accel_fb_beta[k] >= 0 && p->accel_fb_beta[k] < 1))
             return false;
     for (size_t j = 0; j < p->n_mag; j++)
         if (!(p->mag_gap_m[j] > 0 && p->mag_kappa[j] > 0 && p->mag_imax_a[j] > 0))
@@ -303,7 +305,7 @@ void mgi_ctrl_six_reset(mgi_ctrl_six *s)
         s->q_prev[i] = s->qd[i] = s->integ[i] = 0;
         s->a_prev[i] = s->vb[i] = s->g_est[i] = s->f_prev[i] = 0;
         s->vb_lp[i] = s->vb_prev[i] = 0;
-        s->y_good[i] = s->acc_good[i] = 0;
+        s->y_good[i] = s->acc_good[i] = s->pacc_good[i] = 0;
     }
     s->primed = false;
     s->fault_count = 0;

@@ -257,7 +257,7 @@ static mgi_status read_control(const mgi_cfg *c, const config_setting_t *g, mgi_
                                          "axis_mass_kg", "base_feedforward", "base_highpass_hz",
                                          "gravity_feedforward", "gravity_estimate_hz",
                                          "deriv_hz", "bias_force_n", "integral_limit_m_s2",
-                                         NULL };
+                                         "accel_fb_beta", NULL };
     static const char *const modes[] = { "independent", "coupled", NULL };
     mgi_ctrl_six_params *p = &sc->ctrl;
     if (!g)
@@ -275,6 +275,9 @@ static mgi_status read_control(const mgi_cfg *c, const config_setting_t *g, mgi_
     TRY(per_dof(c, g, "zeta", MGI_RANGE_CLOSED(1e-3, 100, "0.001..100"), p->zeta, err));
     TRY(per_dof(c, g, "integral_hz", MGI_RANGE_NONNEG(">= 0 Hz, below fn_hz"), p->integral_hz,
                 err));
+    TRY(per_dof(c, g, "accel_fb_beta",
+                (mgi_range){ 0, 1, false, true, "0 <= beta < 1 (needs sensors.payload_accel)" },
+                p->accel_fb_beta, err));
     for (int k = 0; k < 6; k++)
         if (!(p->integral_hz[k] < p->fn_hz[k]))
             return mgi_cfg_fail(c, config_setting_get_member(g, "integral_hz"), err,
@@ -329,7 +332,7 @@ static mgi_status read_channel(const mgi_cfg *c, const config_setting_t *g, cons
 static mgi_status read_sensors(const mgi_cfg *c, const config_setting_t *g,
                                mgi_six_sensor_params *p, mgi_error *err)
 {
-    static const char *const known[] = { "gap", "accel", NULL };
+    static const char *const known[] = { "gap", "accel", "payload_accel", NULL };
     if (!g)
         return MGI_OK;
     TRY(mgi_cfg_check_known(c, g, known, err));
@@ -337,7 +340,10 @@ static mgi_status read_sensors(const mgi_cfg *c, const config_setting_t *g,
     TRY(mgi_cfg_group(c, g, "gap", false, &s, err));
     TRY(read_channel(c, s, "m", &p->gap, err));
     TRY(mgi_cfg_group(c, g, "accel", false, &s, err));
-    return read_channel(c, s, "m_s2", &p->accel, err);
+    TRY(read_channel(c, s, "m_s2", &p->accel, err));
+    TRY(mgi_cfg_group(c, g, "payload_accel", false, &s, err)); /* present = fitted */
+    p->payload_accel_on = s != NULL;
+    return read_channel(c, s, "m_s2", &p->payload_accel, err);
 }
 
 /* --- environment { } ------------------------------------------------------- */

@@ -11,6 +11,7 @@ void mgi_six_sensor_params_ideal(mgi_six_sensor_params *p)
     memset(p, 0, sizeof *p);
     p->gap.range = 0.02;
     p->accel.range = 20.0;
+    p->payload_accel.range = 20.0;
 }
 
 static mgi_status check_channel(const char *name, const mgi_six_channel_model *c, mgi_error *err)
@@ -39,6 +40,8 @@ mgi_status mgi_six_sensors_init(mgi_six_sensors *s, const mgi_six_sensor_params 
     mgi_status st = check_channel("gap", &p->gap, err);
     if (!st)
         st = check_channel("accel", &p->accel, err);
+    if (!st && p->payload_accel_on)
+        st = check_channel("payload_accel", &p->payload_accel, err);
     if (st)
         return st;
     s->p = *p;
@@ -46,6 +49,7 @@ mgi_status mgi_six_sensors_init(mgi_six_sensors *s, const mgi_six_sensor_params 
     double t = 1.0 / rate_hz;
     s->alpha_gap = p->gap.tau_s > 0 ? 1.0 - exp(-t / p->gap.tau_s) : 1.0;
     s->alpha_acc = p->accel.tau_s > 0 ? 1.0 - exp(-t / p->accel.tau_s) : 1.0;
+    s->alpha_pacc = p->payload_accel.tau_s > 0 ? 1.0 - exp(-t / p->payload_accel.tau_s) : 1.0;
     s->ideal = s->alpha_gap == 1.0 && s->alpha_acc == 1.0 && p->gap.bias == 0.0 &&
                p->accel.bias == 0.0 && p->gap.noise_rms == 0.0 && p->accel.noise_rms == 0.0 &&
                p->gap.bits == 0 && p->accel.bits == 0;
@@ -95,5 +99,17 @@ void mgi_six_sensors_sample(mgi_six_sensors *s, const double *gap_true, const do
         s->acc_state[c] += s->alpha_acc * (acc_true[c] - s->acc_state[c]);
         gap_out[c] = convert(&s->p.gap, s->rng, s->gap_state[c]);
         acc_out[c] = convert(&s->p.accel, s->rng, s->acc_state[c]);
+    }
+}
+
+void mgi_six_sensors_sample_payload(mgi_six_sensors *s, const double *pacc_true, double *out)
+{
+    if (!s->pacc_primed) {
+        memcpy(s->pacc_state, pacc_true, s->n_ch * sizeof(double));
+        s->pacc_primed = 1;
+    }
+    for (size_t c = 0; c < s->n_ch; c++) {
+        s->pacc_state[c] += s->alpha_pacc * (pacc_true[c] - s->pacc_state[c]);
+        out[c] = convert(&s->p.payload_accel, s->rng, s->pacc_state[c]);
     }
 }

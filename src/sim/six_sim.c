@@ -56,7 +56,7 @@ static mgi_status ctrl_message(const mgi_ctrl_six *c, mgi_ctrl_status cs,
         return mgi_error_set(err, MGI_EINVAL,
                              "control: parameters out of range (0 < fn < rate/20, zeta > 0, "
                              "0 <= integral_hz < fn, 0 < base_highpass_hz and deriv_hz < rate/2, "
-                             "bias_force_n >= 0)");
+                             "bias_force_n >= 0, 0 <= accel_fb_beta < 1)");
     return MGI_OK;
 }
 
@@ -73,6 +73,11 @@ mgi_status mgi_six_scenario_check(const mgi_six_scenario *s, mgi_error *err)
     if (s->substeps < 1 || s->substeps > 64)
         return mgi_error_set(err, MGI_EINVAL, "plant_substeps = %d out of range (1..64)",
                              s->substeps);
+    for (int k = 0; k < 6 && !s->sensors.payload_accel_on; k++)
+        if (s->ctrl.accel_fb_beta[k] != 0)
+            return mgi_error_set(err, MGI_EINVAL,
+                                 "control.accel_fb_beta needs payload accelerometers "
+                                 "(a sensors.payload_accel group)");
     double fmax = mgi_six_env_max_freq_hz(&s->env);
     if (fmax >= 0.5 * (double)s->ctrl.rate_hz)
         return mgi_error_set(err, MGI_EINVAL,
@@ -260,6 +265,40 @@ static void advance_plant(run_ctx *r, double h)
     }
 }
 
+/* Payload accelerometer truth: specific force at each site point along
+ * the site axes carried by the payload (body-mounted), from the plant's
+ * derivative at the sample (currents of the last step, held). */
+static void payload_accel_truth(run_ctx *r, double *out)
+{
+    const mgi_six_layout *l = &r->sc->layout;
+    double ds[13], rot[3][3], w[3], al[3];
+    mgi_rigid6_deriv(&r->plant, &r->x, &r->b0, r->cur, r->g, ds);
+    mgi_quat_to_rot(r->x.q, rot);
+    for (int i = 0; i < 3; i++) {
+        w[i] = rot[i][0] * r->x.w[0] + rot[i][1] * r->x.w[1] + rot[i][2] * r->x.w[2];
+        al[i] = rot[i][0] * ds[10] + rot[i][1] * ds[11] + rot[i][2] * ds[12];
+    }
+    for (size_t s = 0; s < l->n_sites; s++) {
+        double p[3], wp[3], a[3];
+        for (int i = 0; i < 3; i++)
+            p[i] = rot[i][0] * l->site[s].pos_m[0] + rot[i][1] * l->site[s].pos_m[1] +
+                   rot[i][2] * l->site[s].pos_m[2];
+        wp[0] = w[1] * p[2] - w[2] * p[1], wp[1] = w[2] * p[0] - w[0] * p[2],
+        wp[2] = w[0] * p[1] - w[1] * p[0];
+        for (int i = 0; i < 3; i++) { /* a + alpha x p + w x (w x p) - g */
+            int j = (i + 1) % 3, k = (i + 2) % 3;
+            a[i] = ds[7 + i] + al[j] * p[k] - al[k] * p[j] + w[j] * wp[k] - w[k] * wp[j] - r->g[i];
+        }
+        for (int ax = 0; ax < 3; ax++) {
+            const double *e = l->site[s].axis[ax];
+            double v = 0.0;
+            for (int i = 0; i < 3; i++)
+                v += (rot[i][0] * e[0] + rot[i][1] * e[1] + rot[i][2] * e[2]) * a[i];
+            out[3 * s + (size_t)ax] = v;
+        }
+    }
+}
+
 static void control(run_ctx *r, double *disp)
 {
     const mgi_six_scenario *sc = r->sc;
@@ -270,7 +309,16 @@ static void control(run_ctx *r, double *disp)
     mgi_six_sensors_sample(&r->sens, disp, acc, yg, ya);
     for (size_t c = 0; c < nch; c++)
         gin[c] = (mgi_real)yg[c], ain[c] = (mgi_real)ya[c];
-    mgi_ctrl_six_step(&r->ctrl, gin, ain, &r->out);
+    mgi_real pin[MGI_SIX_MAX_CHANNELS], *pa = NULL;
+    if (sc->sensors.payload_accel_on) {
+        double pt[MGI_SIX_MAX_CHANNELS], pm[MGI_SIX_MAX_CHANNELS];
+        payload_accel_truth(r, pt);
+        mgi_six_sensors_sample_payload(&r->sens, pt, pm);
+        for (size_t c = 0; c < nch; c++)
+            pin[c] = (mgi_real)pm[c];
+        pa = pin;
+    }
+    mgi_ctrl_six_step_pa(&r->ctrl, gin, ain, pa, &r->out);
     r->smp.flags = r->out.flags;
     for (size_t j = 0; j < nm; j++) {
         double i = (double)r->out.current_a[j];

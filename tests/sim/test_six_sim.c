@@ -136,6 +136,32 @@ static void independent_modes_by_hand(void **state)
     free(sc);
 }
 
+/* Payload accelerometers with acceleration feedback beta (appendix C)
+ * add beta m to the apparent mass: every DOF becomes the eq (19) model at
+ * fn / sqrt(1 + beta) with zeta / sqrt(1 + beta) (hand). beta = 0.5: the
+ * sampled loop has its force pole at z = -beta. */
+static void payload_accel_feedback(void **state)
+{
+    (void)state;
+    mgi_six_scenario *sc = orbit(MGI_CTRL_SIX_COUPLED);
+    sc->sensors.payload_accel_on = true;
+    for (int k = 0; k < 6; k++)
+        sc->ctrl.accel_fb_beta[k] = 0.5;
+    const double f[3] = { 0.3, 1.0, 3.0 };
+    double complex t[3][6];
+    mgi_error err;
+    double r = 1.0 / sqrt(1.5);
+    for (int d = 1; d < 6; d += 4) { /* y and rz */
+        assert_int_equal(mgi_six_identify(sc, d, f, 3, t, &err), MGI_OK);
+        for (int k = 0; k < 3; k++)
+            assert_close(cabs(t[k][d]), cabs(model(r, 0.7 * r, f[k])), 0.02, 0);
+    }
+    sc->sensors.payload_accel_on = false; /* beta without the sensors: refused */
+    assert_int_equal(mgi_six_scenario_check(sc, &err), MGI_EINVAL);
+    assert_non_null(strstr(err.msg, "payload_accel"));
+    free(sc);
+}
+
 /* Cross-coupling: prototype-9 in 1 g, CG 5 cm above the actuators, base
  * shaken in x. Independent axes push the CG-offset platform into pitch;
  * the coupled allocation cancels it (numbers in docs/design-sixdof.md). */
@@ -187,6 +213,7 @@ int main(void)
         cmocka_unit_test(liftoff_1g),
         cmocka_unit_test(modal_transmissibility),
         cmocka_unit_test(independent_modes_by_hand),
+        cmocka_unit_test(payload_accel_feedback),
         cmocka_unit_test(coupling_coupled_below_independent),
         cmocka_unit_test(orbit_example),
     };
