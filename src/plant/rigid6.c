@@ -61,6 +61,7 @@ void mgi_rigid6_base_prepare(const mgi_six_base_motion *m, mgi_rigid6_base *b)
     memcpy(b->vel_m_s, m->vel_m_s, sizeof b->vel_m_s);
     memcpy(b->angvel_rad_s, m->angvel_rad_s, sizeof b->angvel_rad_s);
     mgi_rotvec_to_rot(m->rot_rad, b->rot);
+    b->level = m->rot_rad[0] == 0.0 && m->rot_rad[1] == 0.0 && m->rot_rad[2] == 0.0;
 }
 
 static mgi_status invert_inertia(const double in[3][3], double out[3][3], mgi_error *err)
@@ -152,12 +153,17 @@ static void pose_prepare(const mgi_rigid6 *p, const mgi_rigid6_state *s, const m
                          pose_cache *c)
 {
     mgi_quat_to_rot(s->q, c->rot);
-    for (int i = 0; i < 3; i++) /* rrel = Rb^T R */
-        for (int j = 0; j < 3; j++)
-            c->rrel[i][j] = b->rot[0][i] * c->rot[0][j] + b->rot[1][i] * c->rot[1][j] +
-                            b->rot[2][i] * c->rot[2][j];
     double dr[3] = { s->r[0] - b->pos_m[0], s->r[1] - b->pos_m[1], s->r[2] - b->pos_m[2] };
-    mattvec(b->rot, dr, c->r_b);
+    if (b->level) { /* the common case of a translating base: Rb = I */
+        memcpy(c->rrel, c->rot, sizeof c->rrel);
+        memcpy(c->r_b, dr, sizeof c->r_b);
+    } else {
+        for (int i = 0; i < 3; i++) /* rrel = Rb^T R */
+            for (int j = 0; j < 3; j++)
+                c->rrel[i][j] = b->rot[0][i] * c->rot[0][j] + b->rot[1][i] * c->rot[1][j] +
+                                b->rot[2][i] * c->rot[2][j];
+        mattvec(b->rot, dr, c->r_b);
+    }
     for (size_t k = 0; k < p->n_points; k++)
         matvec(c->rrel, p->point[k], c->arm[k]);
 }
@@ -287,7 +293,10 @@ void mgi_rigid6_deriv(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_
     if (p->has_umbilical)
         umbilical(p, s, b, &c, fb, tb);
     double fw[3], tbody[3], iw[3], gyro[3];
-    matvec(b->rot, fb, fw);
+    if (b->level)
+        memcpy(fw, fb, sizeof fw);
+    else
+        matvec(b->rot, fb, fw);
     mattvec(c.rrel, tb, tbody); /* base to body */
     /* Euler's equations in the body frame. */
     matvec(l->inertia_kg_m2, s->w, iw);
