@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "cli/cli.h"
 #include "mgiso/models.h"
@@ -46,11 +47,27 @@ typedef struct {
     double *t, *gap;
     size_t n, cap, n_mag;
     bool alloc_failed;
+    double progress_of_s; /* > 0: draw a progress bar on stderr for this duration */
+    int shown;
 } sim_sink;
+
+static void progress(sim_sink *k, double t)
+{
+    int pct = (int)(100.0 * t / k->progress_of_s);
+    if (pct == k->shown || pct > 100)
+        return;
+    k->shown = pct;
+    fprintf(stderr, "\r[%-40.*s] %3d%%", pct * 40 / 100,
+            "########################################", pct);
+    if (pct == 100)
+        fputc('\n', stderr);
+}
 
 static void sink_sample(void *ctx, const mgi_six_sample *s)
 {
     sim_sink *k = ctx;
+    if (k->progress_of_s > 0)
+        progress(k, s->t_s);
     if (k->csv)
         mgi_six_csv_row(k->csv, s);
     if (k->alloc_failed || !k->t)
@@ -185,11 +202,19 @@ int mgi_six_cmd_simulate(int argc, char **argv)
     if (k.csv)
         mgi_six_csv_header(k.csv, k.n_mag);
     mgi_six_summary sum;
-    bool sink = k.csv || o.plot;
-    if (mgi_six_run(sc, (size_t)o.decimate, sink ? sink_sample : NULL, &k, &sum, &err)) {
+    /* A progress bar when someone watches and the run takes over ~1 s
+     * (about 1e6 steps here). */
+    double steps = sc->duration_s * (double)sc->ctrl.rate_hz;
+    if (!o.quiet && !o.json && isatty(fileno(stderr)) && steps > 1e6)
+        k.progress_of_s = sc->duration_s;
+    bool sink = k.csv || o.plot || k.progress_of_s > 0;
+    size_t dec = (k.csv || o.plot) ? (size_t)o.decimate : (size_t)(steps / 200.0);
+    if (mgi_six_run(sc, dec, sink ? sink_sample : NULL, &k, &sum, &err)) {
         rc = mgi_cli_runtime("simulate", "%s", err.msg);
         goto done;
     }
+    if (k.progress_of_s > 0)
+        progress(&k, sc->duration_s); /* 100 % and the newline */
     if (k.csv && fclose(k.csv) != 0) {
         k.csv = NULL;
         rc = mgi_cli_runtime("simulate", "timeseries.csv: write failed");
