@@ -1,0 +1,209 @@
+/* The 1-DOF payload plant in the base frame (see plant_axis.h). */
+#include "mgiso/plant_axis.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "mgiso/units.h"
+
+void mgi_plant_axis_default(mgi_plant_axis_params *p)
+{
+    memset(p, 0, sizeof *p);
+    p->mass_kg = 1.0;
+    mgi_stop_default(&p->stop);
+    mgi_plant_actuator_default(&p->act);
+    mgi_gap_sensor_default(&p->gap);
+    mgi_accelerometer_default(&p->base_acc);
+    mgi_accelerometer_default(&p->payload_acc);
+}
+
+static mgi_status nonneg(mgi_error *err, const char *what, double v, const char *unit)
+{
+    if (!(isfinite(v) && v >= 0.0))
+        return mgi_error_set(err, MGI_EINVAL, "%s %g %s out of range (>= 0)", what, v, unit);
+    return MGI_OK;
+}
+
+mgi_status mgi_plant_axis_validate(const mgi_plant_axis_params *p, mgi_error *err)
+{
+    mgi_status st;
+    if (!(isfinite(p->mass_kg) && p->mass_kg > 0.0))
+        return mgi_error_set(err, MGI_EINVAL, "mass %g kg out of range (> 0)", p->mass_kg);
+    if ((st = nonneg(err, "gravity", p->gravity_m_s2, "m/s^2")) ||
+        (st = nonneg(err, "spring", p->spring_n_per_m, "N/m")) ||
+        (st = nonneg(err, "damping", p->damping_n_s_per_m, "N s/m")) ||
+        (st = nonneg(err, "umbilical stiffness", p->umbilical_n_per_m, "N/m")) ||
+        (st = nonneg(err, "umbilical damping", p->umbilical_n_s_per_m, "N s/m")))
+        return st;
+    if ((st = mgi_stop_validate(&p->stop, err)) ||
+        (st = mgi_plant_actuator_validate(&p->act, err)) ||
+        (st = mgi_gap_sensor_validate(&p->gap, err)) ||
+        (st = mgi_accelerometer_validate(&p->base_acc, "base accelerometer", err)) ||
+        (st = mgi_accelerometer_validate(&p->payload_acc, "payload accelerometer", err)))
+        return st;
+    if (p->act.kind != MGI_PLANT_LORENTZ && !(p->stop.stroke_m < p->act.gap0_m))
+        return mgi_error_set(err, MGI_EINVAL,
+                             "stroke limit %g m out of range (< the magnet gap %g m, or the "
+                             "armature would reach the pole)", p->stop.stroke_m, p->act.gap0_m);
+    if (!(isfinite(p->initial_x_m) && fabs(p->initial_x_m) <= p->stop.stroke_m))
+        return mgi_error_set(err, MGI_EINVAL, "initial position %g m out of range (|x| <= %g m)",
+                             p->initial_x_m, p->stop.stroke_m);
+    return MGI_OK;
+}
+
+static size_t take(size_t *dim, size_t n)
+{
+    if (n == 0)
+        return MGI_PLANT_ABSENT;
+    size_t at = *dim;
+    *dim += n;
+    return at;
+}
+
+mgi_status mgi_plant_axis_init(mgi_plant_axis *pl, const mgi_plant_axis_params *p,
+                               const double *u, mgi_plant_excite_fn excite, void *ctx,
+                               double sample_hz, unsigned long seed, mgi_error *err)
+{
+    memset(pl, 0, sizeof *pl);
+    mgi_status st = mgi_plant_axis_validate(p, err);
+    if (st)
+        return st;
+    if (!(isfinite(sample_hz) && sample_hz > 0.0))
+        return mgi_error_set(err, MGI_EINVAL, "sample rate %g Hz out of range (> 0)", sample_hz);
+    pl->p = *p;
+    /* Accelerometer noise density to RMS per sample, beside any ADC noise. */
+    pl->p.base_acc.adc.noise_rms =
+        hypot(p->base_acc.adc.noise_rms, p->base_acc.noise_density * sqrt(0.5 * sample_hz));
+    pl->p.payload_acc.adc.noise_rms =
+        hypot(p->payload_acc.adc.noise_rms, p->payload_acc.noise_density * sqrt(0.5 * sample_hz));
+    pl->n_coils = mgi_plant_actuator_coils(&p->act);
+    pl->dim = 2;
+    pl->i_cur = take(&pl->dim, mgi_plant_actuator_dynamic(&p->act) ? pl->n_coils : 0);
+    pl->i_gap = take(&pl->dim, p->gap.tau_s > 0.0 ? 1 : 0);
+    pl->i_bacc = take(&pl->dim, mgi_accelerometer_states(&p->base_acc));
+    pl->i_pacc = take(&pl->dim, mgi_accelerometer_states(&p->payload_acc));
+    pl->u = u;
+    pl->excite = excite;
+    pl->excite_ctx = ctx;
+    pl->rng = gsl_rng_alloc(gsl_rng_mt19937);
+    if (!pl->rng)
+        return mgi_error_set(err, MGI_ENOMEM, "plant: out of memory");
+    mgi_plant_axis_reset(pl, seed);
+    return MGI_OK;
+}
+
+void mgi_plant_axis_free(mgi_plant_axis *pl)
+{
+    gsl_rng_free(pl->rng);
+    pl->rng = NULL;
+}
+
+void mgi_plant_axis_reset(mgi_plant_axis *pl, unsigned long seed)
+{
+    gsl_rng_set(pl->rng, seed);
+    memset(&pl->adc_gap, 0, sizeof pl->adc_gap);
+    memset(&pl->adc_base, 0, sizeof pl->adc_base);
+    memset(&pl->adc_payload, 0, sizeof pl->adc_payload);
+    memset(&pl->stop_state, 0, sizeof pl->stop_state);
+    pl->stop_state.in_contact = fabs(pl->p.initial_x_m) > pl->p.stop.stroke_m;
+}
+
+void mgi_plant_axis_initial(const mgi_plant_axis *pl, double *y0)
+{
+    const double g = pl->p.gravity_m_s2;
+    memset(y0, 0, pl->dim * sizeof *y0);
+    y0[0] = pl->p.initial_x_m;
+    if (pl->i_gap != MGI_PLANT_ABSENT)
+        y0[pl->i_gap] = pl->p.initial_x_m;
+    /* Accelerometers at rest read the gravity term. */
+    if (pl->i_bacc != MGI_PLANT_ABSENT)
+        y0[pl->i_bacc] = g;
+    if (pl->i_pacc != MGI_PLANT_ABSENT)
+        y0[pl->i_pacc] = g;
+}
+
+void mgi_plant_axis_currents(const mgi_plant_axis *pl, const double *y, double *i)
+{
+    for (unsigned k = 0; k < pl->n_coils; k++)
+        i[k] = pl->i_cur != MGI_PLANT_ABSENT ? y[pl->i_cur + k]
+                                             : mgi_plant_actuator_clip(&pl->p.act, pl->u[k]);
+}
+
+/* x'' at (t, y) and the excitation behind it. */
+static double accel(const mgi_plant_axis *pl, double t, const double *y, double *ab)
+{
+    const mgi_plant_axis_params *p = &pl->p;
+    double fd = 0.0, i[MGI_PLANT_MAX_COILS];
+    *ab = 0.0;
+    if (pl->excite)
+        pl->excite(pl->excite_ctx, t, ab, &fd);
+    mgi_plant_axis_currents(pl, y, i);
+    const double x = y[0], xd = y[1];
+    const double f = mgi_plant_actuator_force_n(&p->act, i, x) -
+                     (p->spring_n_per_m + p->umbilical_n_per_m) * x -
+                     (p->damping_n_s_per_m + p->umbilical_n_s_per_m) * xd +
+                     mgi_stop_force_n(&p->stop, x, xd) + fd;
+    return f / p->mass_kg - p->gravity_m_s2 - *ab;
+}
+
+int mgi_plant_axis_deriv(double t, const double *y, double *dy, void *params)
+{
+    const mgi_plant_axis *pl = params;
+    const mgi_plant_axis_params *p = &pl->p;
+    double ab;
+    const double xdd = accel(pl, t, y, &ab);
+    dy[0] = y[1];
+    dy[1] = xdd;
+    if (pl->i_cur != MGI_PLANT_ABSENT)
+        for (unsigned k = 0; k < pl->n_coils; k++)
+            dy[pl->i_cur + k] = mgi_plant_actuator_di_dt(&p->act, y[pl->i_cur + k], pl->u[k]);
+    if (pl->i_gap != MGI_PLANT_ABSENT)
+        dy[pl->i_gap] = (y[0] - y[pl->i_gap]) / p->gap.tau_s;
+    if (pl->i_bacc != MGI_PLANT_ABSENT)
+        mgi_accelerometer_deriv(&p->base_acc, y + pl->i_bacc, ab + p->gravity_m_s2,
+                                dy + pl->i_bacc);
+    if (pl->i_pacc != MGI_PLANT_ABSENT)
+        mgi_accelerometer_deriv(&p->payload_acc, y + pl->i_pacc, xdd + ab + p->gravity_m_s2,
+                                dy + pl->i_pacc);
+    return isfinite(xdd) ? 0 : MGI_ENUMERIC;
+}
+
+double mgi_plant_axis_payload_accel(const mgi_plant_axis *pl, double t, const double *y,
+                                    double *base_accel)
+{
+    double ab;
+    const double xdd = accel(pl, t, y, &ab);
+    if (base_accel)
+        *base_accel = ab;
+    return xdd + ab;
+}
+
+static double accel_reading(const mgi_accelerometer *a, const double *q, size_t at,
+                            double specific)
+{
+    const double v = at != MGI_PLANT_ABSENT ? q[at] : specific;
+    return (1.0 + a->scale_error) * v + a->bias_m_s2;
+}
+
+void mgi_plant_axis_read(mgi_plant_axis *pl, double t, const double *y,
+                         mgi_plant_axis_reading *out)
+{
+    const mgi_plant_axis_params *p = &pl->p;
+    const double xf = pl->i_gap != MGI_PLANT_ABSENT ? y[pl->i_gap] : y[0];
+    out->gap = mgi_adc_read(&p->gap.adc, &pl->adc_gap, pl->rng, t,
+                            p->gap.offset + p->gap.sign * xf);
+    double ab = 0.0, pa = 0.0;
+    /* The ideal accelerometers need the acceleration now. */
+    if (pl->i_bacc == MGI_PLANT_ABSENT || pl->i_pacc == MGI_PLANT_ABSENT)
+        pa = mgi_plant_axis_payload_accel(pl, t, y, &ab);
+    const double g = p->gravity_m_s2;
+    out->base_accel = mgi_adc_read(&p->base_acc.adc, &pl->adc_base, pl->rng, t,
+                                   accel_reading(&p->base_acc, y, pl->i_bacc, ab + g));
+    out->payload_accel = mgi_adc_read(&p->payload_acc.adc, &pl->adc_payload, pl->rng, t,
+                                      accel_reading(&p->payload_acc, y, pl->i_pacc, pa + g));
+}
+
+void mgi_plant_axis_observe(mgi_plant_axis *pl, const double *y)
+{
+    mgi_stop_observe(&pl->p.stop, &pl->stop_state, y[0]);
+}

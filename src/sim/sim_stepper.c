@@ -1,0 +1,63 @@
+/* Fixed-step Runge-Kutta stepper (classical RK4). */
+#include "mgiso/sim_stepper.h"
+
+#include <stdlib.h>
+
+static size_t rk4_work_size(size_t dim)
+{
+    return 4 * dim; /* k, accumulated sum, stage state, y0 */
+}
+
+static int rk4_apply(double *w, const mgi_sim_system *sys, double t, double h, double *y)
+{
+    const size_t n = sys->dimension;
+    double *k = w, *sum = w + n, *ys = w + 2 * n;
+    void *p = sys->params;
+    int st;
+    if ((st = sys->function(t, y, k, p)))
+        return st;
+    for (size_t i = 0; i < n; i++) {
+        sum[i] = k[i];
+        ys[i] = y[i] + 0.5 * h * k[i];
+    }
+    if ((st = sys->function(t + 0.5 * h, ys, k, p)))
+        return st;
+    for (size_t i = 0; i < n; i++) {
+        sum[i] += 2.0 * k[i];
+        ys[i] = y[i] + 0.5 * h * k[i];
+    }
+    if ((st = sys->function(t + 0.5 * h, ys, k, p)))
+        return st;
+    for (size_t i = 0; i < n; i++) {
+        sum[i] += 2.0 * k[i];
+        ys[i] = y[i] + h * k[i];
+    }
+    if ((st = sys->function(t + h, ys, k, p)))
+        return st;
+    for (size_t i = 0; i < n; i++)
+        y[i] += h / 6.0 * (sum[i] + k[i]);
+    return 0;
+}
+
+static const mgi_sim_stepper_type rk4_type = { "rk4", 4, rk4_work_size, rk4_apply };
+const mgi_sim_stepper_type *const mgi_sim_rk4 = &rk4_type;
+
+mgi_status mgi_sim_stepper_alloc(mgi_sim_stepper *s, const mgi_sim_stepper_type *type,
+                                 size_t dim, mgi_error *err)
+{
+    s->type = type;
+    s->dim = dim;
+    s->work = NULL;
+    if (dim == 0)
+        return mgi_error_set(err, MGI_EINVAL, "stepper dimension 0 out of range (>= 1)");
+    s->work = calloc(type->work_size(dim), sizeof *s->work);
+    if (!s->work)
+        return mgi_error_set(err, MGI_ENOMEM, "stepper workspace: out of memory");
+    return MGI_OK;
+}
+
+void mgi_sim_stepper_free(mgi_sim_stepper *s)
+{
+    free(s->work);
+    s->work = NULL;
+}
