@@ -1,0 +1,407 @@
+/* 1-DOF scenario files: libconfig groups to an mgi_axis_setup. */
+#include "mgiso/scenario.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "mgiso/units.h"
+
+#define POS(t) MGI_RANGE_POSITIVE(t)
+#define NONNEG(t) MGI_RANGE_NONNEG(t)
+#define CLOSED(a, b, t) MGI_RANGE_CLOSED(a, b, t)
+
+typedef const config_setting_t cs;
+
+static cs *member(cs *g, const char *name)
+{
+    return g ? config_setting_get_member(g, name) : NULL;
+}
+
+
+/* --- sim --------------------------------------------------------------- */
+
+mgi_status mgi_scenario_read_sim(const mgi_cfg *c, cs *g, mgi_sim_settings *out, mgi_error *err)
+{
+    static const char *const known[] = { "rate_hz", "substeps", "delay", "duration_s",
+                                         "settle_s", "seed", NULL };
+    mgi_sim_settings_default(out);
+    if (!g)
+        return MGI_OK;
+    double sub = out->substeps, seed = (double)out->seed;
+    mgi_status st;
+    if ((st = mgi_cfg_check_known(c, g, known, err)) ||
+        (st = mgi_cfg_number(c, g, "rate_hz", CLOSED(1.0, 1e6, "1 to 1e6 Hz"), false,
+                             &out->rate_hz, err)) ||
+        (st = mgi_cfg_number(c, g, "substeps", CLOSED(1.0, 1000.0, "integer 1 to 1000"), false,
+                             &sub, err)) ||
+        (st = mgi_cfg_bool(c, g, "delay", false, &out->delay, err)) ||
+        (st = mgi_cfg_number(c, g, "duration_s", MGI_RANGE_CLOSED(1e-6, 1e7, "1e-6 to 1e7 s"),
+                             false, &out->duration_s, err)) ||
+        (st = mgi_cfg_number(c, g, "settle_s", NONNEG(">= 0 s, < duration_s"), false,
+                             &out->settle_s, err)) ||
+        (st = mgi_cfg_number(c, g, "seed", CLOSED(0.0, 4294967295.0, "integer 0 to 4294967295"),
+                             false, &seed, err)))
+        return st;
+    if (sub != floor(sub))
+        return mgi_cfg_fail(c, member(g, "substeps"), err, "= %g: not an integer (accepted: "
+                            "integer 1 to 1000)", sub);
+    if (seed != floor(seed))
+        return mgi_cfg_fail(c, member(g, "seed"), err, "= %g: not an integer", seed);
+    if (out->settle_s >= out->duration_s)
+        return mgi_cfg_fail(c, member(g, "settle_s"), err, "= %g: out of range (accepted: "
+                            ">= 0 s, < duration_s = %g s)", out->settle_s, out->duration_s);
+    out->substeps = (unsigned)sub;
+    out->seed = (unsigned long)seed;
+    return MGI_OK;
+}
+
+/* --- environment ------------------------------------------------------- */
+
+static const char *const kinds[] = { "sine", "stepped-sine", "random", "pulse", "record", NULL };
+static const char *const axes[] = { "x", "y", "z", "rx", "ry", "rz", NULL };
+
+typedef struct {
+    const mgi_cfg *c;
+    double rate_hz;
+    int n_axes;
+    unsigned long seed;
+    bool force;       /* a force source (level_n) or base (level_g) */
+    mgi_error *err;
+} src_ctx;
+
+static mgi_status src_level(const src_ctx *x, cs *g, double *amp)
+{
+    const char *name = x->force ? "level_n" : "level_g";
+    mgi_status st = mgi_cfg_number(x->c, g, name, MGI_RANGE_CLOSED(0.0, 1e6, ">= 0"),
+                                   true, amp, x->err);
+    if (!x->force)
+        *amp *= MGI_G0_M_S2;
+    return st;
+}
+
+static mgi_status read_sine(const src_ctx *x, cs *g, mgi_env_source *s)
+{
+    static const char *const known[] = { "type", "axis", "level_g", "level_n", "freq_hz",
+                                         "phase_deg", NULL };
+    double amp = 0.0, f = 0.0, ph = 0.0;
+    mgi_status st;
+    if ((st = mgi_cfg_check_known(x->c, g, known, x->err)) || (st = src_level(x, g, &amp)) ||
+        (st = mgi_cfg_number(x->c, g, "freq_hz", POS("> 0 Hz"), true, &f, x->err)) ||
+        (st = mgi_cfg_number(x->c, g, "phase_deg", CLOSED(-360.0, 360.0, "-360 to 360 deg"),
+                             false, &ph, x->err)))
+        return st;
+    return mgi_env_sine(s, amp, f, ph * MGI_PI / 180.0, x->err);
+}
+
+static mgi_status read_stepped(const src_ctx *x, cs *g, mgi_env_source *s)
+{
+    static const char *const known[] = { "type", "axis", "level_g", "level_n", "freqs_hz",
+                                         "dwell_s", NULL };
+    double amp = 0.0, dwell = 0.0, f[MGI_ENV_MAX_STEPS];
+    size_t n = 0;
+    mgi_status st;
+    if ((st = mgi_cfg_check_known(x->c, g, known, x->err)) || (st = src_level(x, g, &amp)) ||
+        (st = mgi_cfg_number_list(x->c, g, "freqs_hz", POS("> 0 Hz"), true, f,
+                                  MGI_ENV_MAX_STEPS, &n, x->err)) ||
+        (st = mgi_cfg_number(x->c, g, "dwell_s", POS("> 0 s"), true, &dwell, x->err)))
+        return st;
+    return mgi_env_stepped_sine(s, amp, f, n, dwell, x->err);
+}
+
+static mgi_status read_random(const src_ctx *x, cs *g, mgi_env_source *s, unsigned idx)
+{
+    static const char *const known[] = { "type", "axis", "level_g", "level_n", "f_lo_hz",
+                                         "f_hi_hz", "components", "seed", NULL };
+    double amp = 0.0, lo = 0.0, hi = 0.0, n = 200.0, seed = (double)(x->seed * 7919u + idx);
+    mgi_status st;
+    if ((st = mgi_cfg_check_known(x->c, g, known, x->err)) || (st = src_level(x, g, &amp)) ||
+        (st = mgi_cfg_number(x->c, g, "f_lo_hz", POS("> 0 Hz"), true, &lo, x->err)) ||
+        (st = mgi_cfg_number(x->c, g, "f_hi_hz", POS("> f_lo_hz"), true, &hi, x->err)) ||
+        (st = mgi_cfg_number(x->c, g, "components", CLOSED(1.0, MGI_ENV_MAX_COMPONENTS,
+                             "integer 1 to 1024"), false, &n, x->err)) ||
+        (st = mgi_cfg_number(x->c, g, "seed", CLOSED(0.0, 4294967295.0,
+                             "integer 0 to 4294967295"), false, &seed, x->err)))
+        return st;
+    if (!(hi > lo))
+        return mgi_cfg_fail(x->c, member(g, "f_hi_hz"), x->err, "= %g: out of range "
+                            "(accepted: > f_lo_hz = %g Hz)", hi, lo);
+    return mgi_env_random(s, amp, lo, hi, (size_t)n, (unsigned long)seed, x->err);
+}
+
+static mgi_status read_pulse(const src_ctx *x, cs *g, mgi_env_source *s)
+{
+    static const char *const known[] = { "type", "axis", "level_g", "level_n", "freq_hz",
+                                         "start_s", "period_s", "alternate", NULL };
+    double amp = 0.0, f = 0.0, start = 0.0, period = 0.0;
+    bool alt = true;
+    mgi_status st;
+    if ((st = mgi_cfg_check_known(x->c, g, known, x->err)) || (st = src_level(x, g, &amp)) ||
+        (st = mgi_cfg_number(x->c, g, "freq_hz", POS("> 0 Hz"), true, &f, x->err)) ||
+        (st = mgi_cfg_number(x->c, g, "start_s", NONNEG(">= 0 s"), false, &start, x->err)) ||
+        (st = mgi_cfg_number(x->c, g, "period_s", NONNEG("0 (once) or >= 1/freq_hz"), false,
+                             &period, x->err)) ||
+        (st = mgi_cfg_bool(x->c, g, "alternate", false, &alt, x->err)))
+        return st;
+    if (period != 0.0 && period < 1.0 / f)
+        return mgi_cfg_fail(x->c, member(g, "period_s"), x->err, "= %g: out of range "
+                            "(accepted: 0 = once, or >= 1/freq_hz = %g s)", period, 1.0 / f);
+    return mgi_env_pulse(s, amp, f, start, period, alt, x->err);
+}
+
+/* A record path is relative to the scenario file's folder. */
+static void resolve(const char *scenario, const char *file, char *buf, size_t n)
+{
+    const char *slash = strrchr(scenario, '/');
+    if (file[0] == '/' || !slash)
+        snprintf(buf, n, "%s", file);
+    else
+        snprintf(buf, n, "%.*s/%s", (int)(slash - scenario), scenario, file);
+}
+
+static mgi_status read_record(const src_ctx *x, cs *g, mgi_env_source *s)
+{
+    static const char *const known[] = { "type", "axis", "file", "column", NULL };
+    static const char *const cols[] = { "x", "y", "z", NULL };
+    const char *file = NULL;
+    int col = 0;
+    mgi_status st;
+    if (x->force)
+        return mgi_cfg_fail(x->c, member(g, "type"), x->err,
+                            "= \"record\": only base sources may be records");
+    if ((st = mgi_cfg_check_known(x->c, g, known, x->err)) ||
+        (st = mgi_cfg_string(x->c, g, "file", true, &file, x->err)) ||
+        (st = mgi_cfg_choice(x->c, g, "column", cols, false, &col, x->err)))
+        return st;
+    char path[2048];
+    resolve(x->c->path, file, path, sizeof path);
+    if ((st = mgi_env_record_csv(s, path, col, x->err)))
+        return mgi_cfg_fail(x->c, member(g, "file"), x->err, "%s", x->err->msg);
+    return MGI_OK;
+}
+
+static mgi_status read_source(const src_ctx *x, cs *g, unsigned idx, mgi_env_source *s)
+{
+    int kind = 0, axis = 0;
+    mgi_status st;
+    if (!config_setting_is_group(g))
+        return mgi_cfg_fail(x->c, g, x->err, "must be a group { type = ...; ... }");
+    if ((st = mgi_cfg_choice(x->c, g, "type", kinds, true, &kind, x->err)))
+        return st;
+    if (member(g, "axis") && x->n_axes == 1)
+        return mgi_cfg_fail(x->c, member(g, "axis"), x->err,
+                            "is not a known setting here (a 1-DOF scenario has one axis)");
+    if ((st = mgi_cfg_choice(x->c, g, "axis", axes, false, &axis, x->err)))
+        return st;
+    switch (kind) {
+    case MGI_ENV_SINE: st = read_sine(x, g, s); break;
+    case MGI_ENV_STEPPED_SINE: st = read_stepped(x, g, s); break;
+    case MGI_ENV_RANDOM: st = read_random(x, g, s, idx); break;
+    case MGI_ENV_PULSE: st = read_pulse(x, g, s); break;
+    default: st = read_record(x, g, s); break;
+    }
+    if (st) {
+        mgi_env_source_free(s);
+        /* Constructor messages carry no location: add it. */
+        if (!strstr(x->err->msg, x->c->path)) {
+            char msg[sizeof x->err->msg];
+            snprintf(msg, sizeof msg, "%s", x->err->msg);
+            return mgi_cfg_fail(x->c, g, x->err, "%s", msg);
+        }
+        return st;
+    }
+    s->axis = axis;
+    const double fmax_hz = mgi_env_source_max_hz(s);
+    if (fmax_hz > 0.5 * x->rate_hz) {
+        mgi_env_source_free(s);
+        return mgi_cfg_fail(x->c, g, x->err, "reaches %g Hz, above half the controller rate "
+                            "(accepted: <= %g Hz = sim.rate_hz / 2)", fmax_hz, 0.5 * x->rate_hz);
+    }
+    return MGI_OK;
+}
+
+static mgi_status read_list(const src_ctx *x, cs *list, mgi_env *env)
+{
+    if (!list)
+        return MGI_OK;
+    if (!config_setting_is_list(list))
+        return mgi_cfg_fail(x->c, list, x->err, "must be a list ( { ... }, { ... } )");
+    const int n = config_setting_length(list);
+    for (int i = 0; i < n; i++) {
+        mgi_env_source s;
+        mgi_status st = read_source(x, config_setting_get_elem(list, (unsigned)i),
+                                    (unsigned)i + (x->force ? 100u : 0u), &s);
+        if (st)
+            return st;
+        if ((st = x->force ? mgi_env_add_force(env, &s, x->err) : mgi_env_add_base(env, &s, x->err)))
+            return mgi_cfg_fail(x->c, list, x->err, "%s", x->err->msg);
+    }
+    return MGI_OK;
+}
+
+static mgi_status table1_names(const src_ctx *x, cs *g, bool *use)
+{
+    cs *l = member(g, "sources");
+    for (int k = 0; k < MGI_TABLE1_COUNT; k++)
+        use[k] = l == NULL;
+    if (!l)
+        return MGI_OK;
+    if (!config_setting_is_array(l) && !config_setting_is_list(l))
+        return mgi_cfg_fail(x->c, l, x->err, "must be a list of names [\"drag\", ...]");
+    for (int i = 0; i < config_setting_length(l); i++) {
+        cs *e = config_setting_get_elem(l, (unsigned)i);
+        const char *nm = config_setting_get_string(e);
+        int k = 0;
+        if (nm && !strcmp(nm, "all")) {
+            for (k = 0; k < MGI_TABLE1_COUNT; k++)
+                use[k] = true;
+            continue;
+        }
+        while (k < MGI_TABLE1_COUNT && !(nm && !strcmp(nm, mgi_table1_name((mgi_table1_source)k))))
+            k++;
+        if (k == MGI_TABLE1_COUNT)
+            return mgi_cfg_fail(x->c, e, x->err, "= \"%s\": unknown (accepted: all|drag|"
+                                "gravity-gradient|light-pressure|orbital-thruster|crew-motion|"
+                                "ku-antenna|attitude-thruster|crew-pushoff)", nm ? nm : "?");
+        use[k] = true;
+    }
+    return MGI_OK;
+}
+
+static mgi_status read_table1(const src_ctx *x, cs *g, mgi_env *env)
+{
+    static const char *const known[] = { "sources", "scale", "orbit_s", "attitude_period_s",
+                                         "pushoff_period_s", "crew_components", NULL };
+    if (!g)
+        return MGI_OK;
+    mgi_table1_opts o;
+    mgi_table1_defaults(&o);
+    o.seed = x->seed * 7919u + 1000u;
+    double scale = 1.0, comp = (double)o.crew_components;
+    bool use[MGI_TABLE1_COUNT];
+    mgi_status st;
+    if ((st = mgi_cfg_check_known(x->c, g, known, x->err)) || (st = table1_names(x, g, use)) ||
+        (st = mgi_cfg_number(x->c, g, "scale", CLOSED(0.0, 1e3, "0 to 1000"), false, &scale,
+                             x->err)) ||
+        (st = mgi_cfg_number(x->c, g, "orbit_s", CLOSED(60.0, 1e7, "60 to 1e7 s"), false,
+                             &o.orbit_s, x->err)) ||
+        (st = mgi_cfg_number(x->c, g, "attitude_period_s", CLOSED(1.0, 1e7, "1 to 1e7 s"),
+                             false, &o.attitude_period_s, x->err)) ||
+        (st = mgi_cfg_number(x->c, g, "pushoff_period_s", CLOSED(1.0, 1e7, "1 to 1e7 s"),
+                             false, &o.pushoff_period_s, x->err)) ||
+        (st = mgi_cfg_number(x->c, g, "crew_components", CLOSED(1.0, MGI_ENV_MAX_COMPONENTS,
+                             "integer 1 to 1024"), false, &comp, x->err)))
+        return st;
+    o.crew_components = (size_t)comp;
+    for (int k = 0; k < MGI_TABLE1_COUNT; k++) {
+        if (!use[k])
+            continue;
+        mgi_env_source s;
+        if ((st = mgi_table1_make((mgi_table1_source)k, scale, &o, &s, x->err)) ||
+            (st = mgi_env_add_base(env, &s, x->err)))
+            return mgi_cfg_fail(x->c, g, x->err, "%s", x->err->msg);
+        if (mgi_env_source_max_hz(&env->base[env->n_base - 1]) > 0.5 * x->rate_hz)
+            return mgi_cfg_fail(x->c, g, x->err, "source '%s' is above half the controller "
+                                "rate %g Hz", mgi_table1_name((mgi_table1_source)k), x->rate_hz);
+    }
+    return MGI_OK;
+}
+
+mgi_status mgi_scenario_read_environment(const mgi_cfg *c, cs *g, double rate_hz, int n_axes,
+                                         unsigned long seed, mgi_env *env, mgi_error *err)
+{
+    static const char *const known[] = { "table1", "base", "force", NULL };
+    if (!g)
+        return MGI_OK;
+    src_ctx x = { c, rate_hz, n_axes, seed, false, err };
+    cs *t1;
+    mgi_status st;
+    if ((st = mgi_cfg_check_known(c, g, known, err)) ||
+        (st = mgi_cfg_group(c, g, "table1", false, &t1, err)) || (st = read_table1(&x, t1, env)) ||
+        (st = read_list(&x, member(g, "base"), env)))
+        return st;
+    x.force = true;
+    return read_list(&x, member(g, "force"), env);
+}
+
+/* --- sensors ----------------------------------------------------------- */
+
+static const char *const fails[] = { "none", "nan", "stuck", NULL };
+
+static mgi_status read_adc(const mgi_cfg *c, cs *g, double unit, const char *noise_name,
+                           mgi_adc *a, mgi_error *err)
+{
+    double bits = 0.0, noise = 0.0;
+    int fail = 0;
+    mgi_status st;
+    if ((st = mgi_cfg_number(c, g, "bits", CLOSED(0.0, 32.0, "integer 0 (off) to 32"), false,
+                             &bits, err)) ||
+        (noise_name && (st = mgi_cfg_number(c, g, noise_name, NONNEG(">= 0"), false, &noise, err))) ||
+        (st = mgi_cfg_choice(c, g, "fail", fails, false, &fail, err)) ||
+        (st = mgi_cfg_number(c, g, "fail_at_s", NONNEG(">= 0 s"), false, &a->fail_at_s, err)))
+        return st;
+    if (bits != floor(bits))
+        return mgi_cfg_fail(c, member(g, "bits"), err, "= %g: not an integer", bits);
+    a->bits = (unsigned)bits;
+    a->noise_rms = noise * unit;
+    a->fail = (mgi_sensor_fail)fail;
+    if (fail && !member(g, "fail_at_s"))
+        a->fail_at_s = 0.0;
+    return MGI_OK;
+}
+
+mgi_status mgi_scenario_read_gap_sensor(const mgi_cfg *c, cs *g, mgi_gap_sensor *out,
+                                        mgi_error *err)
+{
+    static const char *const known[] = { "tau_s", "noise_m", "bits", "range_min_m",
+                                         "range_max_m", "fail", "fail_at_s", NULL };
+    if (!g)
+        return MGI_OK;
+    mgi_status st;
+    if ((st = mgi_cfg_check_known(c, g, known, err)) ||
+        (st = mgi_cfg_number(c, g, "tau_s", CLOSED(0.0, 10.0, "0 to 10 s"), false, &out->tau_s,
+                             err)) ||
+        (st = read_adc(c, g, 1.0, "noise_m", &out->adc, err)) ||
+        (st = mgi_cfg_number(c, g, "range_min_m", MGI_RANGE_ANY("a length in m"), out->adc.bits > 0,
+                             &out->adc.range_lo, err)) ||
+        (st = mgi_cfg_number(c, g, "range_max_m", MGI_RANGE_ANY("a length in m > range_min_m"),
+                             out->adc.bits > 0, &out->adc.range_hi, err)))
+        return st;
+    if (out->adc.bits > 0 && !(out->adc.range_hi > out->adc.range_lo))
+        return mgi_cfg_fail(c, member(g, "range_max_m"), err, "= %g: out of range (accepted: > "
+                            "range_min_m = %g m)", out->adc.range_hi, out->adc.range_lo);
+    return MGI_OK;
+}
+
+mgi_status mgi_scenario_read_accelerometer(const mgi_cfg *c, cs *g, double rate_hz,
+                                           mgi_accelerometer *out, mgi_error *err)
+{
+    static const char *const known[] = { "f0_hz", "zeta", "noise_g_per_rthz", "bias_g",
+                                         "scale_error", "bits", "range_g", "fail", "fail_at_s",
+                                         NULL };
+    if (!g)
+        return MGI_OK;
+    double nd = 0.0, bias = 0.0, range = 0.0;
+    mgi_status st;
+    if ((st = mgi_cfg_check_known(c, g, known, err)) ||
+        (st = mgi_cfg_number(c, g, "f0_hz", CLOSED(0.0, 0.5e6, "0 (ideal) to 5e5 Hz"), false,
+                             &out->f0_hz, err)) ||
+        (st = mgi_cfg_number(c, g, "zeta", CLOSED(0.01, 10.0, "0.01 to 10"), false, &out->zeta,
+                             err)) ||
+        (st = mgi_cfg_number(c, g, "noise_g_per_rthz", CLOSED(0.0, 1.0, "0 to 1 g/sqrt(Hz)"),
+                             false, &nd, err)) ||
+        (st = mgi_cfg_number(c, g, "bias_g", CLOSED(-10.0, 10.0, "-10 to 10 g"), false, &bias,
+                             err)) ||
+        (st = mgi_cfg_number(c, g, "scale_error", CLOSED(-0.5, 0.5, "-0.5 to 0.5"), false,
+                             &out->scale_error, err)) ||
+        (st = read_adc(c, g, MGI_G0_M_S2, NULL, &out->adc, err)) ||
+        (st = mgi_cfg_number(c, g, "range_g", CLOSED(1e-9, 1e3, "1e-9 to 1000 g"),
+                             out->adc.bits > 0, &range, err)))
+        return st;
+    (void)rate_hz;
+    out->noise_density = nd * MGI_G0_M_S2;
+    out->bias_m_s2 = bias * MGI_G0_M_S2;
+    out->adc.range_lo = -range * MGI_G0_M_S2;
+    out->adc.range_hi = range * MGI_G0_M_S2;
+    return MGI_OK;
+}
