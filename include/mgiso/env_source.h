@@ -5,8 +5,9 @@
  * second time integrals (base velocity and position for a base source),
  * so that velocity and position are consistent with the acceleration by
  * construction and never come from integrating samples numerically:
- *   sine, random  stationary (running since t = -inf): zero-mean integrals
- *                 -A/w cos, -A/w^2 sin; nothing accumulates;
+ *   sine, random  A cos(w t + phase), stationary: zero-mean integrals
+ *                 A/w sin, -A/w^2 cos; nothing accumulates; the velocity is
+ *                 zero at t = 0 (phase 0), so switching on does not kick;
  *   stepped sine  each step is a whole number of cycles of A cos(w tau),
  *                 whose integrals vanish at every step boundary;
  *   pulse         one full cycle of A sin(w tau): zero net velocity change,

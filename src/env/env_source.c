@@ -165,12 +165,15 @@ static void put(double *v, double *p, double vv, double pp)
         *p = pp;
 }
 
+/* Cosine convention: a = A cos(th) starts with zero velocity A/w sin(th)
+ * at th = 0, so a source switched on at t = 0 gives a leaky integrator
+ * (the controller's velocity estimate) no offset to bleed off. */
 static double eval_sine(double amp, double w, double th, double *v, double *p)
 {
-    const double sn = sin(th);
+    const double cs = cos(th);
     if (v || p)
-        put(v, p, -amp / w * cos(th), -amp / (w * w) * sn);
-    return amp * sn;
+        put(v, p, amp / w * sin(th), -amp / (w * w) * cs);
+    return amp * cs;
 }
 
 /* Index k with t0[k] <= t < t0[k+1] in an ascending array of n+1 edges. */

@@ -105,7 +105,7 @@ void mgi_plant_axis_reset(mgi_plant_axis *pl, unsigned long seed)
     memset(&pl->adc_base, 0, sizeof pl->adc_base);
     memset(&pl->adc_payload, 0, sizeof pl->adc_payload);
     memset(&pl->stop_state, 0, sizeof pl->stop_state);
-    pl->stop_state.in_contact = fabs(pl->p.initial_x_m) > pl->p.stop.stroke_m;
+    pl->stop_state.in_contact = fabs(pl->p.initial_x_m) >= pl->p.stop.stroke_m;
 }
 
 void mgi_plant_axis_initial(const mgi_plant_axis *pl, double *y0)
