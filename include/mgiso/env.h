@@ -24,6 +24,10 @@ mgi_status mgi_env_add_force(mgi_env *e, mgi_env_source *s, mgi_error *err);
 /* Sums over the sources acting on axis (1-DOF: 0). */
 double mgi_env_base_accel(const mgi_env *e, int axis, double t);
 double mgi_env_force(const mgi_env *e, int axis, double t);
+/* base[k] = a_b(t0 + k dt), force[k] = F(t0 + k dt), k < n, for one axis
+ * (mgi_env_source_fill: the fast path of fixed-step simulations). */
+void mgi_env_fill(const mgi_env *e, int axis, double t0, double dt, size_t n, double *base,
+                  double *force);
 /* Base acceleration with its consistent velocity and position. */
 void mgi_env_base_motion(const mgi_env *e, int axis, double t, double *a_m_s2,
                          double *v_m_s, double *p_m);

@@ -93,5 +93,11 @@ double mgi_env_source_max_hz(const mgi_env_source *s);
 
 /* a(t), and optionally its integrals (v, p may be NULL). */
 double mgi_env_source_eval(const mgi_env_source *s, double t, double *v, double *p);
+/* ADD a(t0 + k dt) for k < n to out[k]: what a fixed-step simulation asks
+ * for. Sines and random components advance by a rotation (one complex
+ * product per point instead of a cosine), restarted exactly at t0, so the
+ * error stays at rounding level for any block of up to a few thousand
+ * points. */
+void mgi_env_source_fill(const mgi_env_source *s, double t0, double dt, size_t n, double *out);
 
 #endif

@@ -50,11 +50,25 @@ mgi_status mgi_plant_actuator_validate(const mgi_plant_actuator *a, mgi_error *e
 unsigned mgi_plant_actuator_coils(const mgi_plant_actuator *a);
 /* Coil currents have states when the amplifier has a bandwidth. */
 bool mgi_plant_actuator_dynamic(const mgi_plant_actuator *a);
-/* The command after the amplifier's current limit. */
-double mgi_plant_actuator_clip(const mgi_plant_actuator *a, double i_cmd_a);
+/* The command after the amplifier's current limit (a NaN drives none). */
+static inline double mgi_plant_actuator_clip(const mgi_plant_actuator *a, double i_cmd_a)
+{
+    const double lo = a->kind != MGI_PLANT_LORENTZ ? 0.0 : -a->current_max_a;
+    if (!(i_cmd_a == i_cmd_a))
+        return 0.0;
+    return i_cmd_a < lo ? lo : (i_cmd_a > a->current_max_a ? a->current_max_a : i_cmd_a);
+}
 /* di/dt of one coil at current i for command i_cmd. */
 double mgi_plant_actuator_di_dt(const mgi_plant_actuator *a, double i_a, double i_cmd_a);
 /* Force along +axis from coil currents i[] at relative displacement x. */
-double mgi_plant_actuator_force_n(const mgi_plant_actuator *a, const double *i_a, double x_m);
+double mgi_plant_actuator_magnet_force_n(const mgi_plant_actuator *a, const double *i_a,
+                                         double x_m);
+static inline double mgi_plant_actuator_force_n(const mgi_plant_actuator *a, const double *i_a,
+                                                double x_m)
+{
+    if (a->kind == MGI_PLANT_LORENTZ)
+        return a->gain_n_per_a * i_a[0];
+    return mgi_plant_actuator_magnet_force_n(a, i_a, x_m);
+}
 
 #endif

@@ -20,6 +20,8 @@
 #ifndef MGISO_PLANT_AXIS_H
 #define MGISO_PLANT_AXIS_H
 
+#include <stdint.h>
+
 #include <gsl/gsl_rng.h>
 
 #include "mgiso/plant_actuator.h"
@@ -51,10 +53,21 @@ typedef struct {
     double payload_accel; /* raw payload accelerometer, m/s^2 */
 } mgi_plant_axis_reading;
 
+/* Optional table of the excitation on a time grid t_k = k dt, k0 <= k <
+ * k0 + n, that a fixed-step simulation keeps filled: the plant looks it up
+ * inline and calls `excite` only for other times (which may refill it). */
+typedef struct {
+    const double *a, *f;
+    int64_t k0, n;
+    double inv_dt;
+} mgi_plant_grid;
+
 typedef struct {
     mgi_plant_axis_params p;
+    const mgi_plant_grid *grid; /* NULL: always call excite */
     unsigned n_coils;
     size_t dim;
+    double k_total, c_total, inv_mass; /* spring + umbilical, 1/m */
     /* state offsets; (size_t)-1 when absent */
     size_t i_cur, i_gap, i_bacc, i_pacc;
     const double *u;      /* held coil commands (the driver's plant input) */
@@ -81,8 +94,12 @@ void mgi_plant_axis_initial(const mgi_plant_axis *pl, double *y0);
 /* Reseed the noise and clear the sensor, stop and ADC history. */
 void mgi_plant_axis_reset(mgi_plant_axis *pl, unsigned long seed);
 
-/* The system function (mgi_sim_deriv_fn); params is the mgi_plant_axis. */
+/* The system function (an mgi_sim_deriv_fn); params is the mgi_plant_axis. */
 int mgi_plant_axis_deriv(double t, const double *y, double *dydt, void *params);
+/* The same function, or a leaner one with the same result when the plant
+ * has no states beyond x and x' (what a simulation should use). */
+typedef int (*mgi_plant_axis_fn)(double t, const double *y, double *dydt, void *params);
+mgi_plant_axis_fn mgi_plant_axis_function(const mgi_plant_axis *pl);
 
 /* Coil currents now (states, or the clipped held commands). */
 void mgi_plant_axis_currents(const mgi_plant_axis *pl, const double *y, double *i_a);
@@ -92,6 +109,11 @@ double mgi_plant_axis_payload_accel(const mgi_plant_axis *pl, double t, const do
 /* Sample the three sensors at t. */
 void mgi_plant_axis_read(mgi_plant_axis *pl, double t, const double *y,
                          mgi_plant_axis_reading *out);
+/* Same, given the payload's inertial and the base's acceleration at (t, y)
+ * (from mgi_plant_axis_payload_accel), to save evaluating them twice. */
+void mgi_plant_axis_read_at(mgi_plant_axis *pl, double t, const double *y,
+                            double payload_accel_m_s2, double base_accel_m_s2,
+                            mgi_plant_axis_reading *out);
 /* After each plant step: contact bookkeeping. */
 void mgi_plant_axis_observe(mgi_plant_axis *pl, const double *y);
 

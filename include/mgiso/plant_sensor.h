@@ -52,7 +52,17 @@ typedef struct {
 void mgi_adc_default(mgi_adc *a);
 mgi_status mgi_adc_validate(const mgi_adc *a, const char *what, mgi_error *err);
 /* Noise, failure, clipping and quantization of one sample of value v. */
-double mgi_adc_read(const mgi_adc *a, mgi_adc_state *s, gsl_rng *rng, double t, double v);
+double mgi_adc_read_full(const mgi_adc *a, mgi_adc_state *s, gsl_rng *rng, double t, double v);
+/* The same, with the ideal converter (no noise, bits or failure) inline. */
+static inline double mgi_adc_read(const mgi_adc *a, mgi_adc_state *s, gsl_rng *rng, double t,
+                                  double v)
+{
+    if (a->fail == MGI_SENSOR_FAIL_NONE && a->bits == 0 && a->noise_rms == 0.0) {
+        s->last = v;
+        return v;
+    }
+    return mgi_adc_read_full(a, s, rng, t, v);
+}
 
 void mgi_gap_sensor_default(mgi_gap_sensor *g);
 mgi_status mgi_gap_sensor_validate(const mgi_gap_sensor *g, mgi_error *err);

@@ -27,9 +27,27 @@ typedef struct {
 
 void mgi_stop_default(mgi_stop *s);
 mgi_status mgi_stop_validate(const mgi_stop *s, mgi_error *err);
-/* Contact force along +axis at displacement x, velocity xd. */
-double mgi_stop_force_n(const mgi_stop *s, double x_m, double xd_m_s);
+/* Contact force along +axis at displacement x, velocity xd (inline: the
+ * plant's derivative calls it four times a step). */
+static inline double mgi_stop_force_n(const mgi_stop *s, double x_m, double xd_m_s)
+{
+    const double d = (x_m < 0.0 ? -x_m : x_m) - s->stroke_m;
+    if (!(d > 0.0))
+        return 0.0;
+    const double dir = x_m > 0.0 ? 1.0 : -1.0;
+    const double push = s->stiffness_n_per_m * d + s->damping_n_s_per_m * dir * xd_m_s;
+    return push > 0.0 ? -dir * push : 0.0;
+}
 /* Update events and penetration after a plant step. */
-void mgi_stop_observe(const mgi_stop *s, mgi_stop_state *st, double x_m);
+static inline void mgi_stop_observe(const mgi_stop *s, mgi_stop_state *st, double x_m)
+{
+    const double d = (x_m < 0.0 ? -x_m : x_m) - s->stroke_m;
+    const bool in = d > 0.0;
+    if (in && !st->in_contact)
+        st->events++;
+    st->in_contact = in;
+    if (in && d > st->max_penetration_m)
+        st->max_penetration_m = d;
+}
 
 #endif

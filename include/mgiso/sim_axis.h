@@ -33,6 +33,8 @@ typedef struct {
     uint32_t faults;           /* this step's MGI_FAULT_* */
 } mgi_axis_sample;
 
+#define MGI_AXIS_BLOCK 1024
+
 typedef void (*mgi_axis_sample_fn)(void *ctx, const mgi_axis_sample *s);
 
 typedef struct {
@@ -58,9 +60,11 @@ typedef struct {
     uint64_t settle_steps;
     mgi_axis_sample_fn on_sample;
     void *sample_ctx;
-    /* two-entry cache of the excitation: RK4 asks three times twice */
-    double cache_t[2], cache_a[2], cache_f[2];
-    int cache_next;
+    /* The excitation on the grid of half plant steps, a block at a time
+     * (RK4 asks at t, t + h/2, t + h; the sampler at the ticks). */
+    double grid_dt;
+    mgi_plant_grid grid;            /* what the plant sees of the block */
+    double blk_a[MGI_AXIS_BLOCK], blk_f[MGI_AXIS_BLOCK];
 } mgi_axis_sim;
 
 void mgi_axis_setup_default(mgi_axis_setup *s);

@@ -61,6 +61,22 @@ double mgi_env_force(const mgi_env *e, int axis, double t)
     return sum(e->force, e->n_force, axis, t);
 }
 
+static void fill(const mgi_env_source *list, size_t n_src, int axis, double t0, double dt,
+                 size_t n, double *out)
+{
+    memset(out, 0, n * sizeof *out);
+    for (size_t i = 0; i < n_src; i++)
+        if (list[i].axis == axis)
+            mgi_env_source_fill(&list[i], t0, dt, n, out);
+}
+
+void mgi_env_fill(const mgi_env *e, int axis, double t0, double dt, size_t n, double *base,
+                  double *force)
+{
+    fill(e->base, e->n_base, axis, t0, dt, n, base);
+    fill(e->force, e->n_force, axis, t0, dt, n, force);
+}
+
 void mgi_env_base_motion(const mgi_env *e, int axis, double t, double *a, double *v, double *p)
 {
     double as = 0.0, vs = 0.0, ps = 0.0;

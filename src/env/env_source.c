@@ -278,3 +278,32 @@ double mgi_env_source_eval(const mgi_env_source *s, double t, double *v, double 
         return 0.0;
     }
 }
+
+/* amp cos(w (t0 + k dt) + ph) added to out[k], by rotation. */
+static void fill_cos(double amp, double w, double ph, double t0, double dt, size_t n,
+                     double *out)
+{
+    double c = cos(w * t0 + ph), sn = sin(w * t0 + ph);
+    const double cd = cos(w * dt), sd = sin(w * dt);
+    for (size_t k = 0; k < n; k++) {
+        out[k] += amp * c;
+        const double c1 = c * cd - sn * sd;
+        sn = sn * cd + c * sd;
+        c = c1;
+    }
+}
+
+void mgi_env_source_fill(const mgi_env_source *s, double t0, double dt, size_t n, double *out)
+{
+    if (s->kind == MGI_ENV_SINE) {
+        fill_cos(s->amp, MGI_TWO_PI * s->freq_hz, s->phase_rad, t0, dt, n, out);
+        return;
+    }
+    if (s->kind == MGI_ENV_RANDOM) {
+        for (size_t c = 0; c < s->n_comp; c++)
+            fill_cos(s->comp_amp[c], s->comp_w[c], s->comp_phase[c], t0, dt, n, out);
+        return;
+    }
+    for (size_t k = 0; k < n; k++)
+        out[k] += mgi_env_source_eval(s, t0 + (double)k * dt, NULL, NULL);
+}

@@ -54,14 +54,6 @@ bool mgi_plant_actuator_dynamic(const mgi_plant_actuator *a)
     return a->bandwidth_hz > 0.0;
 }
 
-double mgi_plant_actuator_clip(const mgi_plant_actuator *a, double i)
-{
-    const double lo = is_magnet(a) ? 0.0 : -a->current_max_a;
-    if (!(i == i))
-        return 0.0; /* a NaN command drives no current */
-    return fmin(fmax(i, lo), a->current_max_a);
-}
-
 double mgi_plant_actuator_di_dt(const mgi_plant_actuator *a, double i, double i_cmd)
 {
     const double wa = MGI_TWO_PI * a->bandwidth_hz, target = mgi_plant_actuator_clip(a, i_cmd);
@@ -77,11 +69,9 @@ static double gap_floor(const mgi_plant_actuator *a, double h)
     return fmax(h, 0.01 * a->gap0_m);
 }
 
-double mgi_plant_actuator_force_n(const mgi_plant_actuator *a, const double *i, double x)
+double mgi_plant_actuator_magnet_force_n(const mgi_plant_actuator *a, const double *i, double x)
 {
     switch (a->kind) {
-    case MGI_PLANT_LORENTZ:
-        return a->gain_n_per_a * i[0];
     case MGI_PLANT_MAGNET_SINGLE:
         return mgi_magnet_force_n(&a->magnet, i[0], gap_floor(a, a->gap0_m - x));
     case MGI_PLANT_MAGNET_PAIR:

@@ -76,6 +76,9 @@ mgi_status mgi_plant_axis_init(mgi_plant_axis *pl, const mgi_plant_axis_params *
         hypot(p->base_acc.adc.noise_rms, p->base_acc.noise_density * sqrt(0.5 * sample_hz));
     pl->p.payload_acc.adc.noise_rms =
         hypot(p->payload_acc.adc.noise_rms, p->payload_acc.noise_density * sqrt(0.5 * sample_hz));
+    pl->k_total = p->spring_n_per_m + p->umbilical_n_per_m;
+    pl->c_total = p->damping_n_s_per_m + p->umbilical_n_s_per_m;
+    pl->inv_mass = 1.0 / p->mass_kg;
     pl->n_coils = mgi_plant_actuator_coils(&p->act);
     pl->dim = 2;
     pl->i_cur = take(&pl->dim, mgi_plant_actuator_dynamic(&p->act) ? pl->n_coils : 0);
@@ -122,28 +125,53 @@ void mgi_plant_axis_initial(const mgi_plant_axis *pl, double *y0)
         y0[pl->i_pacc] = g;
 }
 
-void mgi_plant_axis_currents(const mgi_plant_axis *pl, const double *y, double *i)
+static inline void currents(const mgi_plant_axis *pl, const double *y, double *i)
 {
     for (unsigned k = 0; k < pl->n_coils; k++)
         i[k] = pl->i_cur != MGI_PLANT_ABSENT ? y[pl->i_cur + k]
                                              : mgi_plant_actuator_clip(&pl->p.act, pl->u[k]);
 }
 
+void mgi_plant_axis_currents(const mgi_plant_axis *pl, const double *y, double *i)
+{
+    currents(pl, y, i);
+}
+
 /* x'' at (t, y) and the excitation behind it. */
-static double accel(const mgi_plant_axis *pl, double t, const double *y, double *ab)
+static inline double accel(const mgi_plant_axis *pl, double t, const double *y, double *ab)
 {
     const mgi_plant_axis_params *p = &pl->p;
     double fd = 0.0, i[MGI_PLANT_MAX_COILS];
+    const mgi_plant_grid *g = pl->grid;
+    const double kf = g ? t * g->inv_dt : -1.0;
+    const int64_t k = (int64_t)(kf + 0.5) - (g ? g->k0 : 0);
+    const double off = kf - (double)(k + (g ? g->k0 : 0));
     *ab = 0.0;
-    if (pl->excite)
+    if (g && k >= 0 && k < g->n && off < 1e-6 && off > -1e-6) {
+        *ab = g->a[k];
+        fd = g->f[k];
+    } else if (pl->excite) {
         pl->excite(pl->excite_ctx, t, ab, &fd);
-    mgi_plant_axis_currents(pl, y, i);
+    }
+    currents(pl, y, i);
     const double x = y[0], xd = y[1];
-    const double f = mgi_plant_actuator_force_n(&p->act, i, x) -
-                     (p->spring_n_per_m + p->umbilical_n_per_m) * x -
-                     (p->damping_n_s_per_m + p->umbilical_n_s_per_m) * xd +
-                     mgi_stop_force_n(&p->stop, x, xd) + fd;
-    return f / p->mass_kg - p->gravity_m_s2 - *ab;
+    const double f = mgi_plant_actuator_force_n(&p->act, i, x) - pl->k_total * x -
+                     pl->c_total * xd + mgi_stop_force_n(&p->stop, x, xd) + fd;
+    return f * pl->inv_mass - p->gravity_m_s2 - *ab;
+}
+
+/* The common case of no state beyond x, x' (ideal amplifier and sensors). */
+static int deriv_minimal(double t, const double *y, double *dy, void *params)
+{
+    double ab;
+    dy[0] = y[1];
+    dy[1] = accel(params, t, y, &ab);
+    return dy[1] == dy[1] && dy[1] - dy[1] == 0.0 ? 0 : MGI_ENUMERIC;
+}
+
+mgi_plant_axis_fn mgi_plant_axis_function(const mgi_plant_axis *pl)
+{
+    return pl->dim == 2 ? deriv_minimal : mgi_plant_axis_deriv;
 }
 
 int mgi_plant_axis_deriv(double t, const double *y, double *dy, void *params)
@@ -188,14 +216,20 @@ static double accel_reading(const mgi_accelerometer *a, const double *q, size_t 
 void mgi_plant_axis_read(mgi_plant_axis *pl, double t, const double *y,
                          mgi_plant_axis_reading *out)
 {
-    const mgi_plant_axis_params *p = &pl->p;
-    const double xf = pl->i_gap != MGI_PLANT_ABSENT ? y[pl->i_gap] : y[0];
-    out->gap = mgi_adc_read(&p->gap.adc, &pl->adc_gap, pl->rng, t,
-                            p->gap.offset + p->gap.sign * xf);
     double ab = 0.0, pa = 0.0;
     /* The ideal accelerometers need the acceleration now. */
     if (pl->i_bacc == MGI_PLANT_ABSENT || pl->i_pacc == MGI_PLANT_ABSENT)
         pa = mgi_plant_axis_payload_accel(pl, t, y, &ab);
+    mgi_plant_axis_read_at(pl, t, y, pa, ab, out);
+}
+
+void mgi_plant_axis_read_at(mgi_plant_axis *pl, double t, const double *y, double pa,
+                            double ab, mgi_plant_axis_reading *out)
+{
+    const mgi_plant_axis_params *p = &pl->p;
+    const double xf = pl->i_gap != MGI_PLANT_ABSENT ? y[pl->i_gap] : y[0];
+    out->gap = mgi_adc_read(&p->gap.adc, &pl->adc_gap, pl->rng, t,
+                            p->gap.offset + p->gap.sign * xf);
     const double g = p->gravity_m_s2;
     out->base_accel = mgi_adc_read(&p->base_acc.adc, &pl->adc_base, pl->rng, t,
                                    accel_reading(&p->base_acc, y, pl->i_bacc, ab + g));

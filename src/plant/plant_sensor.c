@@ -39,7 +39,8 @@ static double quantize(const mgi_adc *a, double v)
     return a->range_lo + k * q;
 }
 
-double mgi_adc_read(const mgi_adc *a, mgi_adc_state *s, gsl_rng *rng, double t, double v)
+double mgi_adc_read_full(const mgi_adc *a, mgi_adc_state *s, gsl_rng *rng, double t,
+                         double v)
 {
     if (a->fail != MGI_SENSOR_FAIL_NONE && t >= a->fail_at_s) {
         if (a->fail == MGI_SENSOR_FAIL_NAN)

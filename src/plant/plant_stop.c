@@ -22,24 +22,3 @@ mgi_status mgi_stop_validate(const mgi_stop *s, mgi_error *err)
                              s->damping_n_s_per_m);
     return MGI_OK;
 }
-
-double mgi_stop_force_n(const mgi_stop *s, double x, double xd)
-{
-    const double d = fabs(x) - s->stroke_m;
-    if (!(d > 0.0))
-        return 0.0;
-    const double dir = x > 0.0 ? 1.0 : -1.0;
-    const double push = s->stiffness_n_per_m * d + s->damping_n_s_per_m * dir * xd;
-    return push > 0.0 ? -dir * push : 0.0;
-}
-
-void mgi_stop_observe(const mgi_stop *s, mgi_stop_state *st, double x)
-{
-    const double d = fabs(x) - s->stroke_m;
-    const bool in = d > 0.0;
-    if (in && !st->in_contact)
-        st->events++;
-    st->in_contact = in;
-    if (in && d > st->max_penetration_m)
-        st->max_penetration_m = d;
-}

@@ -36,39 +36,45 @@ mgi_status mgi_axis_setup_check(const mgi_axis_setup *s, mgi_error *err)
     return MGI_OK;
 }
 
-/* Excitation for the plant, with a two-entry cache (RK4 evaluates t,
- * t + h/2 twice and t + h, and the sampler evaluates t again). */
+/* Excitation for the plant at a time its grid table does not hold: a
+ * grid time past the block refills the block from there (mgi_env_fill);
+ * any other time is evaluated directly. */
 static void excite(void *ctx, double t, double *a, double *f)
 {
     mgi_axis_sim *s = ctx;
-    for (int k = 0; k < 2; k++)
-        if (s->cache_t[k] == t) {
-            *a = s->cache_a[k];
-            *f = s->cache_f[k];
-            return;
-        }
-    const mgi_env *e = &s->setup->env;
-    *a = mgi_env_base_accel(e, 0, t);
-    *f = mgi_env_force(e, 0, t);
-    const int k = s->cache_next;
-    s->cache_t[k] = t;
-    s->cache_a[k] = *a;
-    s->cache_f[k] = *f;
-    s->cache_next = 1 - k;
+    mgi_plant_grid *g = &s->grid;
+    const double kf = t * g->inv_dt;
+    const int64_t k = (int64_t)(kf + 0.5); /* nearest, for t >= 0 */
+    const double off = kf - (double)k;
+    if (!(off < 1e-6 && off > -1e-6) || t < 0.0) {
+        *a = mgi_env_base_accel(&s->setup->env, 0, t);
+        *f = mgi_env_force(&s->setup->env, 0, t);
+        return;
+    }
+    g->k0 = k;
+    g->n = MGI_AXIS_BLOCK;
+    mgi_env_fill(&s->setup->env, 0, (double)k * s->grid_dt, s->grid_dt, MGI_AXIS_BLOCK,
+                 s->blk_a, s->blk_f);
+    *a = s->blk_a[0];
+    *f = s->blk_f[0];
 }
 
 static void clear_cache(mgi_axis_sim *s)
 {
-    s->cache_t[0] = s->cache_t[1] = NAN;
-    s->cache_next = 0;
+    s->grid.a = s->blk_a;
+    s->grid.f = s->blk_f;
+    s->grid.k0 = 0;
+    s->grid.n = 0; /* empty: the first lookup fills it */
 }
 
-static void record(mgi_axis_sim *s, double t, const double *y, const mgi_axis_ctrl_out *o)
+static void record(mgi_axis_sim *s, double t, const double *y, double pa, double ab,
+                   const mgi_axis_ctrl_out *o)
 {
     mgi_axis_stats *st = &s->stats;
     mgi_axis_sample smp;
     smp.t_s = t;
-    smp.payload_accel_m_s2 = mgi_plant_axis_payload_accel(&s->plant, t, y, &smp.base_accel_m_s2);
+    smp.payload_accel_m_s2 = pa;
+    smp.base_accel_m_s2 = ab;
     smp.rel_m = y[0];
     smp.n_coils = s->plant.n_coils;
     mgi_plant_axis_currents(&s->plant, y, smp.current_a);
@@ -94,12 +100,14 @@ static int control(void *ctx, double t, const double *y, double *u)
 {
     mgi_axis_sim *s = ctx;
     mgi_plant_axis_reading rd;
-    mgi_plant_axis_read(&s->plant, t, y, &rd);
+    double ab;
+    const double pa = mgi_plant_axis_payload_accel(&s->plant, t, y, &ab);
+    mgi_plant_axis_read_at(&s->plant, t, y, pa, ab, &rd);
     const mgi_axis_ctrl_in in = { (mgi_real)rd.gap, (mgi_real)rd.base_accel,
                                   (mgi_real)rd.payload_accel };
     mgi_axis_ctrl_out out;
     mgi_axis_ctrl_step(&s->ctrl, &in, &out);
-    record(s, t, y, &out);
+    record(s, t, y, pa, ab, &out);
     for (unsigned k = 0; k < s->plant.n_coils; k++)
         u[k] = k < out.n_coils ? (double)out.current_a[k] : 0.0;
     return 0;
@@ -132,6 +140,8 @@ mgi_status mgi_axis_sim_init(mgi_axis_sim *s, const mgi_axis_setup *setup, mgi_e
     if (st || (st = init_ctrl(s, err)))
         return st;
     const mgi_sim_settings *ss = &setup->sim;
+    s->grid_dt = 0.5 / (ss->rate_hz * ss->substeps);
+    s->grid.inv_dt = 1.0 / s->grid_dt;
     st = mgi_plant_axis_init(&s->plant, &setup->plant, s->u, excite, s, ss->rate_hz, ss->seed,
                              err);
     if (st)
@@ -142,10 +152,11 @@ mgi_status mgi_axis_sim_init(mgi_axis_sim *s, const mgi_axis_setup *setup, mgi_e
         return mgi_error_set(err, MGI_ENOMEM, "simulation: out of memory");
     }
     mgi_plant_axis_initial(&s->plant, s->y0);
-    const mgi_sim_system sys = { mgi_plant_axis_deriv, s->plant.dim, &s->plant };
+    const mgi_sim_system sys = { mgi_plant_axis_function(&s->plant), s->plant.dim, &s->plant };
     const mgi_sim_loop loop = { control, after_substep, s };
     const mgi_sim_driver_config dc = { ss->rate_hz, ss->substeps, ss->delay, s->plant.n_coils,
                                        s->u };
+    s->plant.grid = &s->grid;
     if ((st = mgi_sim_driver_alloc(&s->drv, &sys, mgi_sim_rk4, &loop, &dc, s->y0, err))) {
         mgi_axis_sim_free(s);
         return st;

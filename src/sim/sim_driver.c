@@ -77,11 +77,14 @@ static void hold(mgi_sim_driver *d)
     const size_t n = d->cfg.n_u;
     double *in = d->cfg.plant_input;
     if (!d->cfg.delay) {
-        memcpy(in, d->u_cmd, n * sizeof *in);
+        for (size_t i = 0; i < n; i++)
+            in[i] = d->u_cmd[i];
         return;
     }
-    memcpy(in, d->u_next, n * sizeof *in);
-    memcpy(d->u_next, d->u_cmd, n * sizeof *in);
+    for (size_t i = 0; i < n; i++) {
+        in[i] = d->u_next[i];
+        d->u_next[i] = d->u_cmd[i];
+    }
 }
 
 static int one_period(mgi_sim_driver *d)

@@ -11,31 +11,33 @@ static size_t rk4_work_size(size_t dim)
 static int rk4_apply(double *w, const mgi_sim_system *sys, double t, double h, double *y)
 {
     const size_t n = sys->dimension;
-    double *k = w, *sum = w + n, *ys = w + 2 * n;
+    double *restrict k = w, *restrict sum = w + n, *restrict ys = w + 2 * n;
+    const double h2 = 0.5 * h, h6 = h / 6.0, tm = t + h2;
+    mgi_sim_deriv_fn f = sys->function;
     void *p = sys->params;
     int st;
-    if ((st = sys->function(t, y, k, p)))
+    if ((st = f(t, y, k, p)))
         return st;
     for (size_t i = 0; i < n; i++) {
         sum[i] = k[i];
-        ys[i] = y[i] + 0.5 * h * k[i];
+        ys[i] = y[i] + h2 * k[i];
     }
-    if ((st = sys->function(t + 0.5 * h, ys, k, p)))
+    if ((st = f(tm, ys, k, p)))
         return st;
     for (size_t i = 0; i < n; i++) {
         sum[i] += 2.0 * k[i];
-        ys[i] = y[i] + 0.5 * h * k[i];
+        ys[i] = y[i] + h2 * k[i];
     }
-    if ((st = sys->function(t + 0.5 * h, ys, k, p)))
+    if ((st = f(tm, ys, k, p)))
         return st;
     for (size_t i = 0; i < n; i++) {
         sum[i] += 2.0 * k[i];
         ys[i] = y[i] + h * k[i];
     }
-    if ((st = sys->function(t + h, ys, k, p)))
+    if ((st = f(t + h, ys, k, p)))
         return st;
     for (size_t i = 0; i < n; i++)
-        y[i] += h / 6.0 * (sum[i] + k[i]);
+        y[i] += h6 * (sum[i] + k[i]);
     return 0;
 }
 
