@@ -21,7 +21,7 @@ typedef struct {
     double amplitude;  /* m/s^2 (base) or N; 0: chosen so the predicted
                         * relative motion is 5 % of the stroke */
     double settle_s;   /* 0: from the model's slowest relevant pole */
-    unsigned cycles;   /* whole cycles fitted; 0: at least 2 and 1 s */
+    unsigned cycles;   /* whole cycles fitted; 0: at least 1 and 1 s */
 } mgi_identify_opts;
 
 void mgi_identify_opts_default(mgi_identify_opts *o);

@@ -27,6 +27,7 @@ typedef struct {
     double ata[16], aty[4];
     unsigned long n;
     mgi_axis_input input;
+    double c, s, cd, sd; /* cos, sin of w t by rotation between re-anchors */
 } fit;
 
 static void on_sample(void *ctx, const mgi_axis_sample *s)
@@ -35,8 +36,14 @@ static void on_sample(void *ctx, const mgi_axis_sample *s)
     if (s->t_s < f->t_start)
         return;
     const double y = f->input == MGI_AXIS_INPUT_BASE ? s->payload_accel_m_s2 : s->rel_m;
-    const double row[4] = { cos(f->w * s->t_s), sin(f->w * s->t_s), 1.0,
-                            (s->t_s - f->t_mid) / f->half };
+    if (f->n % 4096 == 0) { /* re-anchor the rotation exactly */
+        f->c = cos(f->w * s->t_s);
+        f->s = sin(f->w * s->t_s);
+    }
+    const double row[4] = { f->c, f->s, 1.0, (s->t_s - f->t_mid) / f->half };
+    const double c1 = f->c * f->cd - f->s * f->sd;
+    f->s = f->s * f->cd + f->c * f->sd;
+    f->c = c1;
     for (int i = 0; i < 4; i++) {
         f->aty[i] += row[i] * y;
         for (int j = 0; j < 4; j++)
@@ -74,7 +81,7 @@ static double settle_time(const mgi_tf *tf, double w)
                 sigma = re;
         }
     const double period = MGI_TWO_PI / w;
-    return fmax(period, isfinite(sigma) ? 8.0 / sigma : 0.0);
+    return fmax(0.25 * period, isfinite(sigma) ? 8.0 / sigma : 0.0);
 }
 
 static double auto_amplitude(const mgi_axis_setup *s, const mgi_identify_opts *o,
@@ -117,7 +124,7 @@ mgi_status mgi_identify_point_run(const mgi_axis_setup *setup, const mgi_tf *ana
     out->model = mgi_tf_eval_jw(analytic, w);
     out->amplitude = o->amplitude > 0.0 ? o->amplitude : auto_amplitude(setup, o, out->model, w);
     out->settle_s = o->settle_s > 0.0 ? o->settle_s : settle_time(analytic, w);
-    const double cycles = o->cycles ? o->cycles : fmax(2.0, ceil(freq_hz));
+    const double cycles = o->cycles ? o->cycles : fmax(1.0, ceil(freq_hz));
     out->measure_s = cycles / freq_hz;
     /* A copy with one sine as its whole environment (shares nothing owned). */
     mgi_axis_setup copy = *setup;
@@ -128,6 +135,8 @@ mgi_status mgi_identify_point_run(const mgi_axis_setup *setup, const mgi_tf *ana
         st = o->input == MGI_AXIS_INPUT_BASE ? mgi_env_add_base(&copy.env, &src, err)
                                              : mgi_env_add_force(&copy.env, &src, err);
     fit f = { .w = w, .t_start = out->settle_s, .input = o->input };
+    f.cd = cos(w / setup->sim.rate_hz); /* samples come every controller tick */
+    f.sd = sin(w / setup->sim.rate_hz);
     f.t_mid = out->settle_s + 0.5 * out->measure_s;
     f.half = 0.5 * out->measure_s;
     if (!st)
