@@ -412,8 +412,13 @@ static mgi_status read_all(const mgi_cfg *c, const mgi_scenario_opts *o, mgi_axi
         return st;
     if (o && o->has_seed)
         s->sim.seed = o->seed;
-    if (o && o->has_duration)
+    if (o && o->has_duration) {
         s->sim.duration_s = o->duration_s;
+        if (s->sim.settle_s >= o->duration_s)
+            return mgi_error_set(err, MGI_EINVAL, "%s: duration %g s out of range (accepted: "
+                                 "> sim.settle_s = %g s)", c->path, o->duration_s,
+                                 s->sim.settle_s);
+    }
     if ((st = mgi_cfg_group(c, root, "plant", true, &g, err)) ||
         (st = read_plant(c, g, &s->plant, err)) ||
         (st = mgi_cfg_group(c, root, "actuator", true, &g, err)) ||
