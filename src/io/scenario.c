@@ -184,6 +184,7 @@ static mgi_status read_source(const src_ctx *x, cs *g, unsigned idx, mgi_env_sou
 {
     int kind = 0, axis = 0;
     mgi_status st;
+    memset(s, 0, sizeof *s); /* freeable whatever fails below */
     if (!config_setting_is_group(g))
         return mgi_cfg_fail(x->c, g, x->err, "must be a group { type = ...; ... }");
     if ((st = mgi_cfg_choice(x->c, g, "type", kinds, true, &kind, x->err)))

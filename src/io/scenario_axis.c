@@ -262,10 +262,16 @@ static mgi_status read_ctl_actuator(const ctl_ctx *x, mgi_actuator_params *a)
     double ib = 0.0, fb = 0.0, hmin = 0.1 * pa->gap0_m, slew = 0.0, imax = pa->current_max_a;
     int mode = 0;
     mgi_status st;
-    if ((st = mgi_cfg_choice(x->c, x->g, "magnet_mode", modes, false, &mode, x->err)) ||
-        (st = mgi_cfg_number(x->c, x->g, "bias_current_a", CLOSED(1e-6, 1e4, "1e-6 to 1e4 A"),
-                             pa->kind == MGI_PLANT_MAGNET_PAIR || (magnet && mode == 1), &ib,
-                             x->err)) ||
+    if ((st = mgi_cfg_choice(x->c, x->g, "magnet_mode", modes, false, &mode, x->err)))
+        return st;
+    const bool need_ib = pa->kind == MGI_PLANT_MAGNET_PAIR || (magnet && mode == 1);
+    if (need_ib && !member(x->g, "bias_current_a"))
+        return mgi_error_set(x->err, MGI_EINVAL, "%s:%d: setting 'controller.bias_current_a' is "
+                             "missing (a magnet pair or the linear mode needs it; accepted: "
+                             "1e-6 to 1e4 A)", x->c->path,
+                             x->g ? config_setting_source_line(x->g) : 0);
+    if ((st = mgi_cfg_number(x->c, x->g, "bias_current_a", CLOSED(1e-6, 1e4, "1e-6 to 1e4 A"),
+                             false, &ib, x->err)) ||
         (st = mgi_cfg_number(x->c, x->g, "bias_force_n", NONNEG(">= 0 N"), false, &fb, x->err)) ||
         (st = mgi_cfg_number(x->c, x->g, "min_gap_m", POS("> 0 m, < actuator.gap_m"), false,
                              &hmin, x->err)) ||
