@@ -26,7 +26,7 @@ static void help(void)
          "  --input base   base acceleration in, payload acceleration out: X/U (default)\n"
          "  --input force  force on the payload in, relative displacement out: X/F (m/N)\n"
          "  --f-min, --f-max  sweep ends (default 0.01 fn and 50 fn, fn the loop's\n"
-         "                 natural frequency; at most half the controller rate)\n"
+         "                 natural frequency; below half the controller rate)\n"
          "  --points N     log-spaced frequencies (default 24, 2 to 1000)\n"
          "  --json         JSON on stdout instead of CSV\n"
          "  --plot FILE    magnitude of the identified curve over the analytic one\n"
@@ -83,12 +83,12 @@ static int sweep(const options *op, const mgi_axis_setup *s, double *lo, double 
 {
     const double fn = mgi_axis_natural_hz(s), nyq = 0.5 * s->sim.rate_hz;
     *lo = op->f_min > 0.0 ? op->f_min : 0.01 * fn;
-    *hi = op->f_max > 0.0 ? op->f_max : fmin(50.0 * fn, nyq);
+    *hi = op->f_max > 0.0 ? op->f_max : fmin(50.0 * fn, 0.9 * nyq);
     if (!isfinite(*lo) || !isfinite(*hi))
         return mgi_cli_fail(cmd, "%s: the loop has no stiffness to take fn from; give --f-min "
                             "and --f-max", op->scenario);
-    if (*hi > nyq)
-        return mgi_cli_fail(cmd, "--f-max %g: out of range (accepted: <= %g Hz, half the "
+    if (!(*hi < nyq))
+        return mgi_cli_fail(cmd, "--f-max %g: out of range (accepted: < %g Hz, half the "
                             "controller rate)", *hi, nyq);
     if (!(*hi > *lo))
         return mgi_cli_fail(cmd, "--f-max %g: out of range (accepted: > --f-min %g Hz)", *hi, *lo);

@@ -116,8 +116,9 @@ mgi_status mgi_identify_point_run(const mgi_axis_setup *setup, const mgi_tf *ana
                                   mgi_identify_point *out, mgi_error *err)
 {
     const double w = MGI_TWO_PI * freq_hz;
-    if (!(freq_hz > 0.0) || freq_hz > 0.5 * setup->sim.rate_hz)
-        return mgi_error_set(err, MGI_EINVAL, "identify: %g Hz out of range (0 < f <= %g Hz, "
+    /* At fs/2 the samples of sin(w t) vanish: the fit needs f below it. */
+    if (!(freq_hz > 0.0) || !(freq_hz < 0.5 * setup->sim.rate_hz))
+        return mgi_error_set(err, MGI_EINVAL, "identify: %g Hz out of range (0 < f < %g Hz, "
                              "half the controller rate)", freq_hz, 0.5 * setup->sim.rate_hz);
     memset(out, 0, sizeof *out);
     out->freq_hz = freq_hz;
