@@ -52,7 +52,8 @@ static void test_lowpass_identity(void **st)
 {
     (void)st;
     mgi_biquad_coeffs c;
-    assert_int_equal(mgi_biquad_lowpass(MGI_R(100.0), MGI_R(0.7071), (mgi_real)FS, &c), MGI_CTRL_OK);
+    assert_int_equal(mgi_biquad_lowpass(MGI_R(100.0), MGI_R(0.7071), (mgi_real)FS, &c),
+                     MGI_CTRL_OK);
     check_identity(&c, 100.0, lowpass_c, 2.0 * TEST_PI * 100.0, 0.7071);
     /* At fc the continuous gain is exactly q: the prewarp keeps it. */
     assert_close(cabs(ctest_biquad_h(&c, 2.0 * TEST_PI * 100.0 / FS)), 0.7071, TOL(1e-10, 1e-4),
@@ -120,7 +121,8 @@ static void test_simulated_response(void **st)
     enum { N = 5000 };
     static double x[2 * N], y[2 * N];
     mgi_biquad_coeffs c;
-    assert_int_equal(mgi_biquad_lowpass(MGI_R(100.0), MGI_R(0.7071), (mgi_real)FS, &c), MGI_CTRL_OK);
+    assert_int_equal(mgi_biquad_lowpass(MGI_R(100.0), MGI_R(0.7071), (mgi_real)FS, &c),
+                     MGI_CTRL_OK);
     static const double freqs[] = { 10.0, 60.0, 100.0, 250.0, 900.0 };
     for (size_t j = 0; j < sizeof freqs / sizeof freqs[0]; j++) {
         double w = 2.0 * TEST_PI * freqs[j] / FS;
@@ -173,14 +175,18 @@ static void test_dc_gains(void **st)
     double wc = 2.0 * TEST_PI * 5.0, y = 0.0;
     assert_int_equal(mgi_biquad_leaky_integrator(MGI_R(5.0), (mgi_real)FS, &c), MGI_CTRL_OK);
     mgi_biquad_init(&f, &c);
-    for (int n = 0; n < 20000; n++)
+    for (int n = 0; n < 7000; n++) /* two blocks */
+        y = (double)mgi_biquad_step(&f, MGI_R(2.0));
+    for (int n = 0; n < 13000; n++)
         y = (double)mgi_biquad_step(&f, MGI_R(2.0));
     assert_close(y, 2.0 / wc, TOL(1e-9, 1e-4), 0.0);
     assert_int_equal(mgi_biquad_derivative(MGI_R(200.0), (mgi_real)FS, &c), MGI_CTRL_OK);
     assert_close((double)mgi_biquad_dc_gain(&c), 0.0, 0.0, TOL(1e-12, 1e-5));
     mgi_biquad_init(&f, &c);
-    for (int n = 0; n < 2000; n++)
-        y = (double)mgi_biquad_step(&f, (mgi_real)(0.3 * n / FS)); /* ramp 0.3 /s */
+    for (int n = 0; n < 700; n++) /* ramp 0.3 /s, two blocks */
+        y = (double)mgi_biquad_step(&f, (mgi_real)(0.3 * n / FS));
+    for (int n = 700; n < 2000; n++)
+        y = (double)mgi_biquad_step(&f, (mgi_real)(0.3 * n / FS));
     assert_close(y, 0.3, TOL(1e-9, 1e-3), 0.0);
     assert_int_equal(mgi_biquad_highpass1(MGI_R(5.0), (mgi_real)FS, &c), MGI_CTRL_OK);
     assert_close((double)mgi_biquad_dc_gain(&c), 0.0, 0.0, TOL(1e-12, 1e-6));
@@ -238,7 +244,8 @@ static void test_design_rejects(void **st)
 {
     (void)st;
     mgi_biquad_coeffs c;
-    assert_int_equal(mgi_biquad_lowpass(MGI_R(2500.0), 1, (mgi_real)FS, &c), MGI_CTRL_ARGUMENT_ERROR);
+    assert_int_equal(mgi_biquad_lowpass(MGI_R(2500.0), 1, (mgi_real)FS, &c),
+                     MGI_CTRL_ARGUMENT_ERROR);
     assert_int_equal(mgi_biquad_lowpass(MGI_R(0.0), 1, (mgi_real)FS, &c), MGI_CTRL_ARGUMENT_ERROR);
     assert_int_equal(mgi_biquad_lowpass(10, 0, (mgi_real)FS, &c), MGI_CTRL_ARGUMENT_ERROR);
     assert_int_equal(mgi_biquad_notch(10, (mgi_real)NAN, (mgi_real)FS, &c), MGI_CTRL_NANINF);
