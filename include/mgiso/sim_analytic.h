@@ -11,8 +11,10 @@
  * DC block), accelerometers E(s) = (1 + e) w0^2/(s^2 + 2 zeta w0 s + w0^2)
  * and the amplifier A(s) = wa/(s + wa):
  *
- *   m s^2 X = -P R - A [C G R + c ff E_b L s^2 U + (G_v L + G_a) s^2 E_p X] + F
+ *   m s^2 X = -P R - A [C G R + c ff D E_b L s^2 U + (G_v L + G_a) s^2 E_p X] + F
  *
+ * where D = wd/(s + wd) is the derivative's low-pass, which the core also
+ * puts on the base-velocity feedforward (ctrl_law.h).
  * Transmissibility X/U (F = 0) and mobility X/F (U = 0) follow. When the
  * scenario matches one of models.h (inertial-velocity, feedforward,
  * relative), the result equals mgi_model_tf's (tests/sim/test_analytic.c). */

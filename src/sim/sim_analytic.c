@@ -87,7 +87,7 @@ static term accel_term(const mgi_accelerometer *a, loop_dens *L, int slot)
 
 typedef struct {
     term one, s2, amp, cg, leak, eb, ep;
-    double m, p0, p1, kneg;
+    double m, p0, p1, kneg, wd;
 } pieces;
 
 /* Negative stiffness left in the loop by the linearized magnet mode. */
@@ -114,6 +114,7 @@ static void build(const mgi_axis_setup *s, loop_dens *L, pieces *P)
     const double wd = w_of(law->deriv_hz > 0 ? (double)law->deriv_hz : fs / 10.0);
     const double K = (double)g->k_n_per_m, c = (double)g->c_ns_per_m, ki = (double)g->ki_n_per_ms;
     L->den[D_DERIV] = poly2(wd, 1.0);
+    P->wd = wd;
     L->den[D_INTEG] = poly2(0.0, 1.0);
     L->present |= (c != 0.0 ? 1u << D_DERIV : 0u) | (ki != 0.0 ? 1u << D_INTEG : 0u);
     /* Over the common denominator (s + wd) s of the two filtered terms. */
@@ -214,9 +215,10 @@ mgi_status mgi_axis_analytic_tf(const mgi_axis_setup *s, mgi_axis_input in, mgi_
         st = st ? st : acc_q(&L, &t, &num);
         const double cff = (double)g->c_ns_per_m * (double)g->ff_gain;
         if (cff != 0.0) {
-            mgi_poly a = mgi_poly_scale(&P.leak.n, -cff);
+            /* v_b goes through the derivative's low-pass wd/(s + wd) too */
+            mgi_poly a = mgi_poly_scale(&P.leak.n, -cff * P.wd);
             st = st ? st : mgi_poly_mul(&a, &P.s2.n, &a);
-            u = make(a, P.leak.mask);
+            u = make(a, P.leak.mask | (1u << D_DERIV));
             st = st ? st : mul(&u, &P.eb, &v);
             st = st ? st : mul(&P.amp, &v, &t);
             st = st ? st : acc_q(&L, &t, &num);

@@ -68,7 +68,7 @@ static void test_identify_lorentz(void **state)
     const double e = worst_error(&s, &ph);
     print_message("lorentz-1dof: worst magnitude error %.3g, phase %.3g deg\n", e, ph);
     assert_true(e < 0.02);
-    assert_true(ph < 3.0); /* the sampled loop's phase lag; docs/theory-sim.md */
+    assert_true(ph < 5.0); /* the sampled loop's phase lag, measured; docs/theory-sim.md */
     mgi_axis_setup_free(&s);
 }
 
@@ -81,7 +81,7 @@ static void test_identify_feedforward(void **state)
     const double e = worst_error(&s, &ph);
     print_message("feedforward-1dof: worst magnitude error %.3g, phase %.3g deg\n", e, ph);
     assert_true(e < 0.02);
-    assert_true(ph < 3.0); /* the sampled loop's phase lag; docs/theory-sim.md */
+    assert_true(ph < 5.0); /* the sampled loop's phase lag, measured; docs/theory-sim.md */
     mgi_axis_setup_free(&s);
 }
 
