@@ -5,18 +5,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "io/scenario_read.h"
 #include "mgiso/units.h"
-
-#define POS(t) MGI_RANGE_POSITIVE(t)
-#define NONNEG(t) MGI_RANGE_NONNEG(t)
-#define CLOSED(a, b, t) MGI_RANGE_CLOSED(a, b, t)
-
-typedef const config_setting_t cs;
-
-static cs *member(cs *g, const char *name)
-{
-    return g ? config_setting_get_member(g, name) : NULL;
-}
 
 
 /* --- sim --------------------------------------------------------------- */

@@ -6,18 +6,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "io/scenario_read.h"
 #include "mgiso/units.h"
-
-#define POS(t) MGI_RANGE_POSITIVE(t)
-#define NONNEG(t) MGI_RANGE_NONNEG(t)
-#define CLOSED(a, b, t) MGI_RANGE_CLOSED(a, b, t)
-
-typedef const config_setting_t cs;
-
-static cs *member(cs *g, const char *name)
-{
-    return g ? config_setting_get_member(g, name) : NULL;
-}
 
 /* One of two spellings of a quantity: physical a, or b to be converted by
  * the caller. *which = 1 for a, 2 for b, 0 for neither. */

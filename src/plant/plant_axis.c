@@ -138,7 +138,8 @@ void mgi_plant_axis_currents(const mgi_plant_axis *pl, const double *y, double *
 }
 
 /* x'' at (t, y) and the excitation behind it. */
-static inline double accel(const mgi_plant_axis *pl, double t, const double *y, double *ab)
+__attribute__((always_inline)) static inline double accel(const mgi_plant_axis *pl, double t,
+                                                           const double *y, double *ab)
 {
     const mgi_plant_axis_params *p = &pl->p;
     double fd = 0.0, i[MGI_PLANT_MAX_COILS];

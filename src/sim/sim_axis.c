@@ -125,9 +125,10 @@ static mgi_status init_ctrl(mgi_axis_sim *s, mgi_error *err)
 {
     mgi_axis_ctrl_params cp = s->setup->ctrl;
     cp.fs_hz = (mgi_real)s->setup->sim.rate_hz;
-    if (mgi_axis_ctrl_init(&s->ctrl, &cp) != MGI_CTRL_OK)
-        return mgi_error_set(err, MGI_EINVAL, "controller parameters rejected by the core "
-                             "(check controller gains, limits and filter corners)");
+    const char *culprit = NULL;
+    if (mgi_axis_ctrl_check(&cp, &culprit) != MGI_CTRL_OK || mgi_axis_ctrl_init(&s->ctrl, &cp))
+        return mgi_error_set(err, MGI_EINVAL, "controller: %s",
+                             culprit ? culprit : "parameters rejected by the core");
     return MGI_OK;
 }
 

@@ -41,10 +41,19 @@ static int day(const char *example, double rate, window *w, mgi_axis_sim *sim, m
         fprintf(stderr, "soak: %s\n", err.msg);
         return 1;
     }
-    /* Keep the plant step of the examples (1e-4 s) at the soak's rate. */
+    /* At the soak's rate: the lab keeps its plant step (1e-4 s, for the
+     * 50 us gap-sensor lag); the mix drops that lag (an ideal gap sensor)
+     * and runs its 300 Hz amplifier and accelerometer at 5e-4 s, which
+     * makes the day affordable (its crew motion has 200 components). */
     s->sim.rate_hz = rate;
-    s->sim.substeps = (unsigned)lround(1e4 / rate);
+    if (s->plant.act.kind == MGI_PLANT_MAGNET_SINGLE) {
+        s->sim.substeps = (unsigned)lround(1e4 / rate);
+    } else {
+        s->plant.gap.tau_s = 0.0;
+        s->sim.substeps = (unsigned)lround(2e3 / rate);
+    }
     s->ctrl.fs_hz = rate;
+    setvbuf(stdout, NULL, _IOLBF, 0);
     if (mgi_axis_sim_init(sim, s, &err)) {
         fprintf(stderr, "soak: %s\n", err.msg);
         return 1;

@@ -59,30 +59,28 @@ static double worst_error(const mgi_axis_setup *s, double *phase_deg)
     return worst;
 }
 
-static void test_identify_lorentz(void **state)
+static void check_identify(const char *example)
 {
-    (void)state;
     mgi_axis_setup s;
-    load_example("lorentz-1dof.cfg", &s);
+    load_example(example, &s);
     double ph;
     const double e = worst_error(&s, &ph);
-    print_message("lorentz-1dof: worst magnitude error %.3g, phase %.3g deg\n", e, ph);
+    print_message("%s: worst magnitude error %.3g, phase %.3g deg\n", example, e, ph);
     assert_true(e < 0.02);
     assert_true(ph < 5.0); /* the sampled loop's phase lag, measured; docs/theory-sim.md */
     mgi_axis_setup_free(&s);
 }
 
+static void test_identify_lorentz(void **state)
+{
+    (void)state;
+    check_identify("lorentz-1dof.cfg");
+}
+
 static void test_identify_feedforward(void **state)
 {
     (void)state;
-    mgi_axis_setup s;
-    load_example("feedforward-1dof.cfg", &s);
-    double ph;
-    const double e = worst_error(&s, &ph);
-    print_message("feedforward-1dof: worst magnitude error %.3g, phase %.3g deg\n", e, ph);
-    assert_true(e < 0.02);
-    assert_true(ph < 5.0); /* the sampled loop's phase lag, measured; docs/theory-sim.md */
-    mgi_axis_setup_free(&s);
+    check_identify("feedforward-1dof.cfg");
 }
 
 /* The continuous model of a scenario reduces to the foundation's. */

@@ -1,0 +1,21 @@
+/* Private shorthands of the scenario readers (scenario.c, scenario_axis.c). */
+#ifndef MGI_IO_SCENARIO_READ_H
+#define MGI_IO_SCENARIO_READ_H
+
+#include <libconfig.h>
+
+#include "mgiso/range.h"
+
+#define POS(t) MGI_RANGE_POSITIVE(t)
+#define NONNEG(t) MGI_RANGE_NONNEG(t)
+#define CLOSED(a, b, t) MGI_RANGE_CLOSED(a, b, t)
+
+typedef const config_setting_t cs;
+
+/* Child setting of g by name; NULL if g or the child is absent. */
+static inline cs *member(cs *g, const char *name)
+{
+    return g ? config_setting_get_member(g, name) : NULL;
+}
+
+#endif
