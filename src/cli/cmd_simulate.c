@@ -31,7 +31,8 @@ static void help(void)
          "                 created if its parent exists); without it nothing is written\n"
          "  --decimate N   keep every Nth controller sample in the time series (1)\n"
          "  --json         the summary as JSON on stdout instead of text on stderr\n"
-         "  --plot         also DIR/timeseries.png: base and payload acceleration\n"
+         "  --plot         also DIR/timeseries.png: base and payload acceleration,\n"
+         "                 RMS over 0.1 s windows on a log axis\n"
          "  --quiet        no text summary, no progress bar\n"
          "Examples: examples/lorentz-1dof.cfg, magnet-1dof-lab.cfg,\n"
          "          feedforward-1dof.cfg, shuttle-mix.cfg");
@@ -126,9 +127,26 @@ static bool out_dir_ok(const char *dir)
 typedef struct {
     FILE *csv;
     long decimate, count;
-    double *t, *base, *payload; /* for the plot, every stride-th sample */
-    size_t n, cap, stride;
+    /* For the plot: RMS of base and payload over windows of `stride`
+     * samples (0.1 s or longer), which shows both on one log axis. */
+    double *t, *base, *payload;
+    size_t n, cap, stride, in_win;
+    double sq_b, sq_p;
 } recorder;
+
+static void window_sample(recorder *r, const mgi_axis_sample *s)
+{
+    const double b = s->base_accel_m_s2 / MGI_G0_M_S2, p = s->payload_accel_m_s2 / MGI_G0_M_S2;
+    r->sq_b += b * b;
+    r->sq_p += p * p;
+    if (++r->in_win < r->stride || r->n >= r->cap)
+        return;
+    r->t[r->n] = s->t_s;
+    r->base[r->n] = sqrt(r->sq_b / (double)r->in_win);
+    r->payload[r->n++] = sqrt(r->sq_p / (double)r->in_win);
+    r->in_win = 0;
+    r->sq_b = r->sq_p = 0.0;
+}
 
 static void on_sample(void *ctx, const mgi_axis_sample *s)
 {
@@ -141,11 +159,8 @@ static void on_sample(void *ctx, const mgi_axis_sample *s)
             fprintf(r->csv, ",%.9g", s->current_a[c]);
         fprintf(r->csv, ",%.9g,%u\n", s->force_cmd_n, (unsigned)s->faults);
     }
-    if (r->t && (size_t)k % r->stride == 0 && r->n < r->cap) {
-        r->t[r->n] = s->t_s;
-        r->base[r->n] = s->base_accel_m_s2 / MGI_G0_M_S2;
-        r->payload[r->n++] = s->payload_accel_m_s2 / MGI_G0_M_S2;
-    }
+    if (r->t)
+        window_sample(r, s);
 }
 
 static int open_outputs(const options *op, const mgi_axis_sim *sim, recorder *r)
@@ -163,8 +178,9 @@ static int open_outputs(const options *op, const mgi_axis_sim *sim, recorder *r)
     fputs(",force_cmd_n,faults\n", r->csv);
     if (op->plot) {
         const uint64_t total = mgi_axis_sim_total_steps(sim);
-        r->cap = 20000;
-        r->stride = total / r->cap + 1;
+        const uint64_t win = (uint64_t)ceil(0.1 * sim->setup->sim.rate_hz);
+        r->cap = 5000;
+        r->stride = total / r->cap + 1 > win ? total / r->cap + 1 : win;
         r->t = malloc(3 * r->cap * sizeof *r->t);
         if (!r->t)
             return mgi_cli_runtime(cmd, "out of memory");
@@ -180,8 +196,8 @@ static int write_plot(const options *op, const recorder *r)
     snprintf(path, sizeof path, "%s/timeseries.png", op->out);
     const mgi_plot_series s[2] = { { r->t, r->base, r->n, "base", 0 },
                                    { r->t, r->payload, r->n, "payload", 0 } };
-    const mgi_plot_axes ax = { "Base and payload acceleration", "time (s)",
-                               "acceleration (g)", false, false, 0, 0, 0, 0, 0, 0 };
+    const mgi_plot_axes ax = { "Base and payload acceleration (RMS over 0.1 s)", "time (s)",
+                               "acceleration (g RMS)", false, true, 0, 0, 0, 0, 0, 0 };
     mgi_error err;
     if (mgi_plot_lines(path, &ax, s, 2, &err))
         return mgi_cli_runtime(cmd, "%s", err.msg);
