@@ -83,6 +83,29 @@ static void test_identify_feedforward(void **state)
     check_identify("feedforward-1dof.cfg");
 }
 
+static void test_identify_force(void **state)
+{
+    (void)state;
+    /* Force input: the mobility X/F of the Lorentz loop, and at 0.1 fn its
+     * static value 1/K of the spring (hand: K = 10 (2 pi 0.5)^2 N/m). */
+    mgi_axis_setup s;
+    load_example("lorentz-1dof.cfg", &s);
+    mgi_tf tf;
+    assert_int_equal(mgi_axis_analytic_tf(&s, MGI_AXIS_INPUT_FORCE, &tf, NULL), MGI_OK);
+    const double k = 10.0 * pow(MGI_TWO_PI * 0.5, 2.0);
+    assert_close(cabs(mgi_tf_eval_jw(&tf, 1e-6)), 1.0 / k, 1e-6, 0.0);
+    mgi_identify_opts o;
+    mgi_identify_opts_default(&o);
+    o.input = MGI_AXIS_INPUT_FORCE;
+    const double f[4] = { 0.05, 0.5, 2.0, 10.0 };
+    for (int i = 0; i < 4; i++) {
+        mgi_identify_point p;
+        assert_int_equal(mgi_identify_point_run(&s, &tf, &o, f[i], &p, NULL), MGI_OK);
+        assert_close(cabs(p.h), cabs(p.model), 0.02, 0.0);
+    }
+    mgi_axis_setup_free(&s);
+}
+
 /* The continuous model of a scenario reduces to the foundation's. */
 static void compare_models(const mgi_tf *a, mgi_model_kind k, const mgi_model_params *p,
                            double fn, double rel)
@@ -279,7 +302,8 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_identify_lorentz),  cmocka_unit_test(test_identify_feedforward),
-        cmocka_unit_test(test_analytic_vs_models), cmocka_unit_test(test_levitation),
+        cmocka_unit_test(test_identify_force),    cmocka_unit_test(test_analytic_vs_models),
+        cmocka_unit_test(test_levitation),
         cmocka_unit_test(test_antiwindup),        cmocka_unit_test(test_bad_sensor),
         cmocka_unit_test(test_stop_bound),
     };
