@@ -5,7 +5,8 @@
  * trend takes up what is left of slow transients). Base input: the ratio
  * of the payload's to the base's acceleration (= X/U); force input: the
  * relative displacement over the force (m/N). The true plant signals are
- * used, sampled at the controller ticks. */
+ * used, sampled at the controller ticks. Each run starts at equilibrium
+ * (x = 0; a single magnet in 1 g is given its weight as bias force). */
 #ifndef MGISO_SIM_IDENTIFY_H
 #define MGISO_SIM_IDENTIFY_H
 

@@ -127,9 +127,15 @@ mgi_status mgi_identify_point_run(const mgi_axis_setup *setup, const mgi_tf *ana
     out->settle_s = o->settle_s > 0.0 ? o->settle_s : settle_time(analytic, w);
     const double cycles = o->cycles ? o->cycles : fmax(1.0, ceil(freq_hz));
     out->measure_s = cycles / freq_hz;
-    /* A copy with one sine as its whole environment (shares nothing owned). */
+    /* A copy with one sine as its whole environment (shares nothing owned),
+     * started at equilibrium: at x = 0, and a magnet carrying the weight
+     * from the first sample (bias_force_n = m g only shifts the operating
+     * point; a lift-off from the stops would not settle in time). */
     mgi_axis_setup copy = *setup;
     mgi_env_init(&copy.env);
+    copy.plant.initial_x_m = 0.0;
+    if (copy.ctrl.act.kind == MGI_ACT_MAGNET_SINGLE && copy.ctrl.act.bias_force_n == 0)
+        copy.ctrl.act.bias_force_n = (mgi_real)(copy.plant.mass_kg * copy.plant.gravity_m_s2);
     mgi_env_source src;
     mgi_status st = mgi_env_sine(&src, out->amplitude, freq_hz, 0.0, err);
     if (!st)
