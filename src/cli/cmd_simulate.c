@@ -299,7 +299,11 @@ static void summary_text(const options *op, const mgi_axis_sim *sim, double wall
             op->scenario, dur, su->sim.rate_hz, (unsigned long long)st->steps, wall_s,
             wall_s > 0.0 ? dur / wall_s : 0.0);
     fprintf(stderr, "  base RMS        %.4g g\n  payload RMS     %.4g g\n", b, p);
-    fprintf(stderr, "  attenuation     %.3g dB\n", attenuation_db(b, p));
+    const double att = attenuation_db(b, p);
+    if (isfinite(att))
+        fprintf(stderr, "  attenuation     %.3g dB\n", att);
+    else
+        fputs("  attenuation     n/a (no base motion)\n", stderr);
     fprintf(stderr, "  max |x - u|     %.4g m of %.4g m stroke, %llu contact events\n",
             st->max_rel_m, su->plant.stop.stroke_m, (unsigned long long)st->contact_events);
     fprintf(stderr, "  max current     %.4g A\n", st->max_current_a);

@@ -85,9 +85,13 @@ static void record(mgi_axis_sim *s, double t, const double *y, double pa, double
         st->payload_sq_sum += smp.payload_accel_m_s2 * smp.payload_accel_m_s2;
         st->stat_steps++;
     }
-    st->max_rel_m = fmax(st->max_rel_m, fabs(y[0]));
-    for (unsigned k = 0; k < smp.n_coils; k++)
-        st->max_current_a = fmax(st->max_current_a, fabs(smp.current_a[k]));
+    /* Ternaries, not fmax: this runs every tick and fmax is a libm call. */
+    const double ax = fabs(y[0]);
+    st->max_rel_m = ax > st->max_rel_m ? ax : st->max_rel_m;
+    for (unsigned k = 0; k < smp.n_coils; k++) {
+        const double ai = fabs(smp.current_a[k]);
+        st->max_current_a = ai > st->max_current_a ? ai : st->max_current_a;
+    }
     if (o->faults & MGI_FAULT_SENSOR_MASK)
         st->fault_steps++;
     st->fault_flags |= o->faults;
