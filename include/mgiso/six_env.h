@@ -99,6 +99,9 @@ void mgi_six_env_start(mgi_six_env *e, const mgi_six_env_spec *spec, double dt);
 /* Base motion at t (stage 0), t + dt/2 (1) or t + dt (2). */
 void mgi_six_env_eval(const mgi_six_env *e, int stage, mgi_six_base_motion *m);
 void mgi_six_env_advance(mgi_six_env *e);
+/* Base motion at any time t straight from the spec (sin and cos per
+ * line): for drivers that evaluate the plant at arbitrary times. */
+void mgi_six_env_eval_at(const mgi_six_env_spec *s, double t_s, mgi_six_base_motion *m);
 /* Base velocities (linear, angular) at the current t of the lines below
  * f_max_hz only: the quasi-steady motion a payload shares at the start,
  * as opposed to the vibration it is isolated from. */

@@ -73,6 +73,24 @@ typedef struct {
 mgi_status mgi_six_run(const mgi_six_scenario *s, size_t decimate, mgi_six_sample_fn cb,
                        void *ctx, mgi_six_summary *sum, mgi_error *err);
 
+/* Pieces shared by the two drivers (mgi_six_run and mgi_six_run_engine):
+ * the start state (nominal pose with the base's quasi-steady velocity, or
+ * at rest on the lower stops) and the base accelerometers' true specific
+ * force along every site axis. */
+void mgi_six_start_state(const mgi_six_scenario *sc, const mgi_six_env *env,
+                         const mgi_rigid6_base *b0, const double g[3], mgi_rigid6_state *x);
+void mgi_six_accel_truth(const mgi_six_layout *l, const mgi_six_base_motion *m,
+                         const mgi_rigid6_base *b, const double g[3], double *acc);
+
+/* The same closed loop on the shared engine (sim_driver.h, RK4 of
+ * sim_stepper.h): the plant as an mgi_sim_system with the base evaluated
+ * directly at every stage time, the controller as the driver's control
+ * callback, currents as its held commands. A second implementation to
+ * check mgi_six_run against; no payload accelerometers; cb sees every
+ * decimate-th period. */
+mgi_status mgi_six_run_engine(const mgi_six_scenario *s, size_t decimate, mgi_six_sample_fn cb,
+                              void *ctx, mgi_error *err);
+
 /* Stepped-sine identification: base displacement sine on DOF input_dof
  * (amplitude 1e-4 m or 4e-4 rad), every payload DOF fitted after
  * settling: T[f][j] = X_j / U_input (complex). The scenario's own base

@@ -256,6 +256,22 @@ void mgi_six_env_eval(const mgi_six_env *e, int stage, mgi_six_base_motion *m)
     }
 }
 
+void mgi_six_env_eval_at(const mgi_six_env_spec *s, double t, mgi_six_base_motion *m)
+{
+    memset(m, 0, sizeof *m);
+    for (size_t k = 0; k < s->n_lines; k++) {
+        const mgi_six_line *l = &s->line[k];
+        double w = MGI_TWO_PI * l->freq_hz, ph = w * t + l->phase_rad;
+        double c = cos(ph), sn = sin(ph);
+        add_dof(m, l->dof, l->amp * c, l->amp / w * sn, -l->amp / (w * w) * c);
+    }
+    for (size_t k = 0; k < s->n_pulses; k++) {
+        double a, v, x;
+        pulse_at(&s->pulse[k], t, &a, &v, &x);
+        add_dof(m, s->pulse[k].dof, a, v, x);
+    }
+}
+
 void mgi_six_env_advance(mgi_six_env *e)
 {
     for (size_t k = 0; k < e->n; k++) {

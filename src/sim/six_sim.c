@@ -115,10 +115,10 @@ typedef struct {
     bool lifted;
 } run_ctx;
 
-static void start_pose(run_ctx *r)
+void mgi_six_start_state(const mgi_six_scenario *sc, const mgi_six_env *env,
+                         const mgi_rigid6_base *b0, const double g[3], mgi_rigid6_state *x)
 {
-    const mgi_six_scenario *sc = r->sc;
-    mgi_rigid6_state_nominal(&r->b0, &r->x);
+    mgi_rigid6_state_nominal(b0, x);
     /* The payload starts with the base's quasi-steady velocity only (lines
      * a decade below the slowest corner): it does not share the vibration
      * it is there to be isolated from, or it would coast away with the
@@ -126,31 +126,28 @@ static void start_pose(run_ctx *r)
     double fmin = INFINITY, w[3];
     for (int k = 0; k < 6; k++)
         fmin = fmin < (double)sc->ctrl.fn_hz[k] ? fmin : (double)sc->ctrl.fn_hz[k];
-    mgi_six_env_slow_velocity(&r->env, 0.1 * fmin, r->x.v, w);
+    mgi_six_env_slow_velocity(env, 0.1 * fmin, x->v, w);
     for (int i = 0; i < 3; i++) /* body = base axes at the start */
-        r->x.w[i] = r->b0.rot[0][i] * w[0] + r->b0.rot[1][i] * w[1] + r->b0.rot[2][i] * w[2];
-    if (!sc->start_on_stops)
-        return;
-    double gn = sqrt(r->g[0] * r->g[0] + r->g[1] * r->g[1] + r->g[2] * r->g[2]);
-    if (gn <= 0.0)
+        x->w[i] = b0->rot[0][i] * w[0] + b0->rot[1][i] * w[1] + b0->rot[2][i] * w[2];
+    double gn = sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+    if (!sc->start_on_stops || gn <= 0.0)
         return;
     const mgi_six_layout *l = &sc->layout;
     /* At rest on the stops: half stroke plus the static squeeze. */
     double drop = 0.5 * l->stroke_m + l->mass_kg * gn / ((double)l->n_sites * l->stop_stiffness_n_m);
     for (int k = 0; k < 3; k++)
-        r->x.r[k] += drop * r->g[k] / gn;
+        x->r[k] += drop * g[k] / gn;
 }
 
 /* Accelerometer truth: specific force at each site along its axes, in
  * base axes: Rb^T (a - g) + (Rb^T alpha) x p (centripetal terms of the
  * small base rates left out, second order). */
-static void accel_truth(const run_ctx *r, const mgi_six_base_motion *m, const mgi_rigid6_base *b,
-                        double *acc)
+void mgi_six_accel_truth(const mgi_six_layout *l, const mgi_six_base_motion *m,
+                         const mgi_rigid6_base *b, const double g[3], double *acc)
 {
-    const mgi_six_layout *l = &r->sc->layout;
     double fw[3], fb[3], ab[3];
     for (int i = 0; i < 3; i++)
-        fw[i] = m->acc_m_s2[i] - r->g[i];
+        fw[i] = m->acc_m_s2[i] - g[i];
     for (int i = 0; i < 3; i++) {
         fb[i] = b->rot[0][i] * fw[0] + b->rot[1][i] * fw[1] + b->rot[2][i] * fw[2];
         ab[i] = b->rot[0][i] * m->angacc_rad_s2[0] + b->rot[1][i] * m->angacc_rad_s2[1] +
@@ -305,7 +302,7 @@ static void control(run_ctx *r, double *disp)
     size_t nch = 3 * sc->layout.n_sites, nm = sc->layout.n_magnets;
     double acc[MGI_SIX_MAX_CHANNELS], yg[MGI_SIX_MAX_CHANNELS], ya[MGI_SIX_MAX_CHANNELS];
     mgi_real gin[MGI_SIX_MAX_CHANNELS], ain[MGI_SIX_MAX_CHANNELS];
-    accel_truth(r, &r->m0, &r->b0, acc);
+    mgi_six_accel_truth(&sc->layout, &r->m0, &r->b0, r->g, acc);
     mgi_six_sensors_sample(&r->sens, disp, acc, yg, ya);
     for (size_t c = 0; c < nch; c++)
         gin[c] = (mgi_real)yg[c], ain[c] = (mgi_real)ya[c];
@@ -363,7 +360,7 @@ static mgi_status setup(run_ctx *r, const mgi_six_scenario *sc, mgi_error *err)
     mgi_six_env_eval(&r->env, 0, &r->m0);
     mgi_rigid6_base_prepare(&r->m0, &r->b0);
     mgi_six_gravity_at(&sc->env.gravity, 0.0, r->g);
-    start_pose(r);
+    mgi_six_start_state(sc, &r->env, &r->b0, r->g, &r->x);
     mgi_ctrl_six_params p = sc->ctrl;
     mgi_six_ctrl_geometry(&sc->layout, &p);
     mgi_ctrl_six_init(&r->ctrl, &p); /* checked above */
