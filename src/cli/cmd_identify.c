@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "cli/cli.h"
+#include "cli/six_cmd.h"
 #include "mgiso/json.h"
 #include "mgiso/plot.h"
 #include "mgiso/scenario.h"
@@ -209,6 +210,9 @@ done:
 
 int mgi_cmd_identify(int argc, char **argv)
 {
+    /* A scenario with a root `sixdof` group runs the 6-DOF prototype. */
+    if (mgi_six_cmd_wants(argc, argv))
+        return mgi_six_cmd_identify(argc, argv);
     options op = { .points = 24 };
     int rc = parse(argc, argv, &op);
     if (rc)

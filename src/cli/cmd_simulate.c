@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "cli/cli.h"
+#include "cli/six_cmd.h"
 #include "mgiso/json.h"
 #include "mgiso/plot.h"
 #include "mgiso/scenario.h"
@@ -354,6 +355,9 @@ static int simulate(const options *op, mgi_axis_sim *sim, recorder *rec)
 
 int mgi_cmd_simulate(int argc, char **argv)
 {
+    /* A scenario with a root `sixdof` group runs the 6-DOF prototype. */
+    if (mgi_six_cmd_wants(argc, argv))
+        return mgi_six_cmd_simulate(argc, argv);
     options op = { .decimate = 1 };
     int rc = parse(argc, argv, &op);
     if (rc)
