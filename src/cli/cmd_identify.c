@@ -158,7 +158,7 @@ static int write_plot(const options *op, const mgi_identify_point *p, size_t n)
                                    { f, m, n, "identified (digital loop)", 2 } };
     const mgi_plot_axes ax = { op->input ? "Identified mobility" : "Identified transmissibility",
                                "frequency (Hz)", op->input ? "|X/F| (m/N)" : "|X/U|",
-                               true, true, 0, 0, 0, 0, 0, 0 };
+                               true, true, 0, 0, 0, 0, 0, 0, 0 };
     mgi_error err;
     mgi_status st = mgi_plot_lines(op->plot, &ax, s, 2, &err);
     free(buf);

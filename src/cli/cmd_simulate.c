@@ -198,7 +198,7 @@ static int write_plot(const options *op, const recorder *r)
     const mgi_plot_series s[2] = { { r->t, r->base, r->n, "base", 0 },
                                    { r->t, r->payload, r->n, "payload", 0 } };
     const mgi_plot_axes ax = { "Base and payload acceleration (RMS over 0.1 s)", "time (s)",
-                               "acceleration (g RMS)", false, true, 0, 0, 0, 0, 0, 0 };
+                               "acceleration (g RMS)", false, true, 0, 0, 0, 0, 0, 0, 0 };
     mgi_error err;
     if (mgi_plot_lines(path, &ax, s, 2, &err))
         return mgi_cli_runtime(cmd, "%s", err.msg);

@@ -143,7 +143,15 @@ mgi_status mgi_plot_lines(const char *path, const mgi_plot_axes *ax, const mgi_p
     plfont(2);
     plschr(0.0, 0.9);
     plcol0(1);
-    plenv(x0, x1, y0, y1, 0, (ax->logx ? 10 : 0) + (ax->logy ? 20 : 0));
+    if (ax->legend == MGI_LEGEND_OUTSIDE_RIGHT) {
+        /* Narrower frame, leaving the right quarter to the legend. */
+        pladv(0);
+        plvpor(0.10, 0.72, 0.14, 0.92);
+        plwind(x0, x1, y0, y1);
+        plbox(ax->logx ? "bcnstl" : "bcnst", 0.0, 0, ax->logy ? "bcnstvl" : "bcnstv", 0.0, 0);
+    } else {
+        plenv(x0, x1, y0, y1, 0, (ax->logx ? 10 : 0) + (ax->logy ? 20 : 0));
+    }
     plcol0(10);
     pllsty(2);
     plwidth(0.5);
@@ -179,10 +187,17 @@ mgi_status mgi_plot_lines(const char *path, const mgi_plot_axes *ax, const mgi_p
         text[nl] = s[k].label;
         nl++;
     }
-    if (nl > 0) {
+    static const PLINT where[] = {
+        [MGI_LEGEND_TOP_RIGHT] = PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE,
+        [MGI_LEGEND_TOP_LEFT] = PL_POSITION_TOP | PL_POSITION_LEFT | PL_POSITION_INSIDE,
+        [MGI_LEGEND_BOTTOM_LEFT] = PL_POSITION_BOTTOM | PL_POSITION_LEFT | PL_POSITION_INSIDE,
+        [MGI_LEGEND_BOTTOM_RIGHT] = PL_POSITION_BOTTOM | PL_POSITION_RIGHT | PL_POSITION_INSIDE,
+        [MGI_LEGEND_OUTSIDE_RIGHT] = PL_POSITION_RIGHT | PL_POSITION_OUTSIDE,
+    };
+    if (nl > 0 && (unsigned)ax->legend < MGI_LEGEND_NONE) {
         PLFLT lwid, lhei;
         pllegend(&lwid, &lhei, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-                 PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE, 0.02, 0.02, 0.08, 0, 1,
+                 where[ax->legend], 0.02, 0.02, 0.08, 0, 1,
                  1, 0, 0, nl, opt, 0.8, 0.8, 1.6, 0.0, col, text, NULL, NULL, NULL, NULL, col,
                  lsty, lw, scol, sscale, snum, sym);
     }
