@@ -68,6 +68,7 @@ typedef struct {
     unsigned n_coils;
     size_t dim;
     double k_total, c_total, inv_mass; /* spring + umbilical, 1/m */
+    double k_over_m, c_over_m, weight_n;
     /* state offsets; (size_t)-1 when absent */
     size_t i_cur, i_gap, i_bacc, i_pacc;
     const double *u;      /* held coil commands (the driver's plant input) */

@@ -79,6 +79,9 @@ mgi_status mgi_plant_axis_init(mgi_plant_axis *pl, const mgi_plant_axis_params *
     pl->k_total = p->spring_n_per_m + p->umbilical_n_per_m;
     pl->c_total = p->damping_n_s_per_m + p->umbilical_n_s_per_m;
     pl->inv_mass = 1.0 / p->mass_kg;
+    pl->k_over_m = pl->k_total / p->mass_kg;
+    pl->c_over_m = pl->c_total / p->mass_kg;
+    pl->weight_n = p->mass_kg * p->gravity_m_s2;
     pl->n_coils = mgi_plant_actuator_coils(&p->act);
     pl->dim = 2;
     pl->i_cur = take(&pl->dim, mgi_plant_actuator_dynamic(&p->act) ? pl->n_coils : 0);
@@ -156,9 +159,17 @@ __attribute__((always_inline)) static inline double accel(const mgi_plant_axis *
     }
     currents(pl, y, i);
     const double x = y[0], xd = y[1];
-    const double f = mgi_plant_actuator_force_n(&p->act, i, x) - pl->k_total * x -
-                     pl->c_total * xd + mgi_stop_force_n(&p->stop, x, xd) + fd;
-    return f * pl->inv_mass - p->gravity_m_s2 - *ab;
+    /* Grouped so that the terms that do not depend on the state (the
+     * Lorentz force, the excitation) leave the state's dependency chain:
+     * RK4's four stages are latency-bound, not throughput-bound. */
+    const double ext = (fd - pl->weight_n) * pl->inv_mass - *ab;
+    const double act = mgi_plant_actuator_force_n(&p->act, i, x) * pl->inv_mass;
+    const double passive = pl->k_over_m * x + pl->c_over_m * xd;
+    const double free_accel = (ext + act) - passive;
+    const double ax = x < 0.0 ? -x : x;
+    if (!(ax > p->stop.stroke_m)) /* off the stops: adding 0 would still cost latency */
+        return free_accel;
+    return free_accel + mgi_stop_force_n(&p->stop, x, xd) * pl->inv_mass;
 }
 
 /* The common case of no state beyond x, x' (ideal amplifier and sensors). */
