@@ -228,6 +228,12 @@ int mgi_cmd_identify(int argc, char **argv)
         rc = mgi_cli_fail(cmd, "%s: %s", op.scenario, err.msg);
         goto done;
     }
+    if (!mgi_tf_is_stable(&tf)) { /* a sweep of an unstable loop measures nothing */
+        rc = mgi_cli_fail(cmd, "%s: the loop's continuous model is unstable (closed-loop poles "
+                          "in the right half-plane); raise the controller's stiffness or "
+                          "damping", op.scenario);
+        goto done;
+    }
     rc = identify(&op, &setup, &tf, lo, hi);
 done:
     mgi_axis_setup_free(&setup);

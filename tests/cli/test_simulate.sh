@@ -97,6 +97,15 @@ bad identify "$S/examples/lorentz-1dof.cfg" --f-min 5 --f-max 1
 bad identify "$S/examples/lorentz-1dof.cfg" --points 1
 bad identify "$S/examples/lorentz-1dof.cfg" --input sideways
 bad identify "$S/examples/lorentz-1dof.cfg" --plot x.gif
+# A pair in the linearized mode with less stiffness than its negative one.
+cat >"$T/unstable.cfg" <<'CFG'
+plant = { mass_kg = 20.0; };
+actuator = { kind = "magnet-pair"; gap_m = 0.01; current_max_a = 4.0;
+  magnet = { rated_force_n = 444.822; rated_current_a = 4.0; rated_gap_m = 0.003175; }; };
+controller = { fn_hz = 0.1; zeta = 0.7; magnet_mode = "linear"; bias_current_a = 1.0; };
+CFG
+bad identify "$T/unstable.cfg"
+grep -q "unstable" "$T/err" || fail "unstable message: $(cat "$T/err")"
 "$M" simulate --help >/dev/null || fail "simulate --help"
 "$M" identify --help >/dev/null || fail "identify --help"
 
