@@ -38,5 +38,13 @@ bench: all
 	cmake --build $(BUILD) -j $(JOBS) --target benchmarks
 	./scripts/bench $(BUILD)
 
+# A simulated day at 1 kHz (about 10 minutes): outside the default suite.
+soak: all
+	cmake --build $(BUILD) -j $(JOBS) --target soak
+
+# Bounded libFuzzer runs of the PAD header parser and the CSV reader (clang).
+fuzz: deps
+	./scripts/fuzz
+
 clean:
 	rm -rf $(BUILD) $(BUILD_ASAN)

@@ -10,6 +10,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include <math.h>
+
 #if defined(MGI_CTRL_FLOAT) && MGI_CTRL_FLOAT
 typedef float mgi_real;
 #define MGI_R(x) x##f
@@ -26,7 +28,11 @@ typedef enum {
     MGI_CTRL_SINGULAR = 3        /* a geometry or gain matrix cannot be inverted */
 } mgi_ctrl_status;
 
-/* True when x is a finite number. */
-bool mgi_ctrl_finite(mgi_real x);
+/* True when x is a finite number. Inline: every input sample of every step
+ * passes through it. */
+static inline bool mgi_ctrl_finite(mgi_real x)
+{
+    return isfinite(x);
+}
 
 #endif
