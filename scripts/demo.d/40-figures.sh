@@ -1,6 +1,6 @@
 # Issue 2: the paper's figure families (TP-2984 figs. 4, 5, 7, 8, 14-19) and
 # a short table of what each isolator does at a few frequency ratios.
-echo "== TP-2984 figure families -> $OUT/fig*.svg/png"
+echo "== TP-2984 figure families -> $OUT/fig*.png"
 Z="0.05,0.1,0.3,0.7,1.0"
 fig() { name=$1; shift; "$M" response "$@" --plot "$OUT/$name.png" >/dev/null; }
 fig fig04-relative-transmissibility    --model relative --zeta $Z
