@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "cli/cli.h"
+#include "cli/sim_args.h"
 #include "cli/six_cmd.h"
 #include "mgiso/json.h"
 #include "mgiso/plot.h"
@@ -32,62 +33,29 @@ static void help(void)
          "  --json         JSON on stdout instead of CSV\n"
          "  --plot FILE    magnitude of the identified curve over the analytic one\n"
          "CSV on stdout: freq_hz,magnitude,phase_deg,analytic_magnitude,analytic_phase_deg\n"
-         "where analytic is the continuous model of the scenario's loop (no sampling).");
+         "where analytic is the continuous model of the scenario's loop (no sampling).\n\n"
+         "A scenario with a `sixdof` group: the base is shaken in one DOF at a time\n"
+         "(--input x|y|z|rx|ry|rz|all, default all; --points 1 to 200, default 12;\n"
+         "--f-min/--f-max default 0.1 and 20 Hz) and every payload DOF is fitted:\n"
+         "  freq_hz,input,output,magnitude,phase_deg,analytic_magnitude,analytic_phase_deg\n"
+         "analytic being the 1-DOF eq (19) model on the diagonal (0 off it); --plot\n"
+         "draws |T| on the diagonal and the largest cross term per input.");
 }
 
 typedef struct {
-    const char *scenario, *plot;
-    double f_min, f_max;
-    long points;
-    int input;
-    bool json;
+    mgi_identify_args a;
+    int input; /* 0 base, 1 force */
 } options;
-
-static int parse(int argc, char **argv, options *op)
-{
-    static const struct option opts[] = {
-        { "f-min", required_argument, 0, 'a' }, { "f-max", required_argument, 0, 'b' },
-        { "points", required_argument, 0, 'n' }, { "input", required_argument, 0, 'i' },
-        { "json", no_argument, 0, 'j' },         { "plot", required_argument, 0, 'p' },
-        { "help", no_argument, 0, 'H' },         { 0, 0, 0, 0 }
-    };
-    static const char *const inputs[] = { "base", "force", NULL };
-    int c;
-    optind = 1;
-    opterr = 0;
-    while ((c = getopt_long(argc, argv, ":", opts, NULL)) != -1) {
-        bool ok = true;
-        switch (c) {
-        case 'a': ok = mgi_cli_double(cmd, "--f-min", optarg, MGI_RANGE_POSITIVE("> 0 Hz"), &op->f_min); break;
-        case 'b': ok = mgi_cli_double(cmd, "--f-max", optarg, MGI_RANGE_POSITIVE("> 0 Hz"), &op->f_max); break;
-        case 'n': ok = mgi_cli_long(cmd, "--points", optarg, 2, 1000, &op->points); break;
-        case 'i': ok = mgi_cli_choice(cmd, "--input", optarg, inputs, &op->input); break;
-        case 'j': op->json = true; break;
-        case 'p': ok = mgi_cli_plot_path(cmd, "--plot", optarg); op->plot = optarg; break;
-        case 'H': help(); return -1;
-        default: return mgi_cli_bad_option(cmd, c, argv);
-        }
-        if (!ok)
-            return MGI_EXIT_USAGE;
-    }
-    if (optind >= argc)
-        return mgi_cli_fail(cmd, "a SCENARIO file is required (see 'mgiso identify --help')");
-    op->scenario = argv[optind++];
-    if (optind < argc)
-        return mgi_cli_fail(cmd, "unexpected argument '%s' (see 'mgiso identify --help')",
-                            argv[optind]);
-    return 0;
-}
 
 /* Sweep ends: defaults from the loop's natural frequency, then checks. */
 static int sweep(const options *op, const mgi_axis_setup *s, double *lo, double *hi)
 {
     const double fn = mgi_axis_natural_hz(s), nyq = 0.5 * s->sim.rate_hz;
-    *lo = op->f_min > 0.0 ? op->f_min : 0.01 * fn;
-    *hi = op->f_max > 0.0 ? op->f_max : fmin(50.0 * fn, 0.9 * nyq);
+    *lo = op->a.f_min > 0.0 ? op->a.f_min : 0.01 * fn;
+    *hi = op->a.f_max > 0.0 ? op->a.f_max : fmin(50.0 * fn, 0.9 * nyq);
     if (!isfinite(*lo) || !isfinite(*hi))
         return mgi_cli_fail(cmd, "%s: the loop has no stiffness to take fn from; give --f-min "
-                            "and --f-max", op->scenario);
+                            "and --f-max", op->a.scenario);
     if (!(*hi < nyq))
         return mgi_cli_fail(cmd, "--f-max %g: out of range (accepted: < %g Hz, half the "
                             "controller rate)", *hi, nyq);
@@ -121,7 +89,7 @@ static void write_json(const options *op, const mgi_identify_point *p, const dou
     double worst = 0.0;
     mgi_json_init(&j, stdout, 2);
     mgi_json_begin_object(&j);
-    mgi_json_kv_string(&j, "scenario", op->scenario);
+    mgi_json_kv_string(&j, "scenario", op->a.scenario);
     mgi_json_kv_string(&j, "input", op->input ? "force" : "base");
     mgi_json_key(&j, "points");
     mgi_json_begin_array(&j);
@@ -160,7 +128,7 @@ static int write_plot(const options *op, const mgi_identify_point *p, size_t n)
                                "frequency (Hz)", op->input ? "|X/F| (m/N)" : "|X/U|",
                                true, true, 0, 0, 0, 0, 0, 0, 0 };
     mgi_error err;
-    mgi_status st = mgi_plot_lines(op->plot, &ax, s, 2, &err);
+    mgi_status st = mgi_plot_lines(op->a.plot, &ax, s, 2, &err);
     free(buf);
     return st ? mgi_cli_runtime(cmd, "%s", err.msg) : 0;
 }
@@ -168,7 +136,7 @@ static int write_plot(const options *op, const mgi_identify_point *p, size_t n)
 static int identify(const options *op, const mgi_axis_setup *s, const mgi_tf *tf, double lo,
                     double hi)
 {
-    const size_t n = (size_t)op->points;
+    const size_t n = (size_t)op->a.points;
     double *w = malloc(3 * n * sizeof *w);
     mgi_identify_point *p = malloc(n * sizeof *p);
     int rc = 0;
@@ -188,7 +156,7 @@ static int identify(const options *op, const mgi_axis_setup *s, const mgi_tf *tf
     for (size_t k = 0; k < n; k++) {
         mgi_error err;
         if (mgi_identify_point_run(s, tf, &o, f[k], &p[k], &err)) {
-            rc = mgi_cli_runtime(cmd, "%s: at %g Hz: %s", op->scenario, f[k], err.msg);
+            rc = mgi_cli_runtime(cmd, "%s: at %g Hz: %s", op->a.scenario, f[k], err.msg);
             goto done;
         }
         if (bar)
@@ -196,9 +164,9 @@ static int identify(const options *op, const mgi_axis_setup *s, const mgi_tf *tf
     }
     if (bar)
         fputs("\n", stderr);
-    if (op->plot && (rc = write_plot(op, p, n)))
+    if (op->a.plot && (rc = write_plot(op, p, n)))
         goto done;
-    if (op->json)
+    if (op->a.json)
         write_json(op, p, aph, n);
     else
         write_csv(p, aph, n);
@@ -210,18 +178,25 @@ done:
 
 int mgi_cmd_identify(int argc, char **argv)
 {
-    /* A scenario with a root `sixdof` group runs the 6-DOF prototype. */
-    if (mgi_six_cmd_wants(argc, argv))
-        return mgi_six_cmd_identify(argc, argv);
-    options op = { .points = 24 };
-    int rc = parse(argc, argv, &op);
+    static const char *const inputs[] = { "base", "force", NULL };
+    options op = { { 0 }, 0 };
+    int rc = mgi_identify_args_parse(argc, argv, &op.a, help);
     if (rc)
         return rc < 0 ? MGI_EXIT_OK : rc;
+    /* A scenario with a root `sixdof` group runs the 6-DOF prototype. */
+    if (mgi_six_cmd_wants(op.a.scenario))
+        return mgi_six_cmd_identify(&op.a);
+    if (op.a.input && !mgi_cli_choice(cmd, "--input", op.a.input, inputs, &op.input))
+        return MGI_EXIT_USAGE;
+    if (op.a.points == 0)
+        op.a.points = 24;
+    else if (op.a.points < 2)
+        return mgi_cli_fail(cmd, "--points %ld: out of range (accepted: 2 to 1000)", op.a.points);
     mgi_axis_setup setup;
     mgi_error err;
     mgi_tf tf;
     double lo, hi;
-    if (mgi_scenario_load(op.scenario, NULL, &setup, &err)) {
+    if (mgi_scenario_load(op.a.scenario, NULL, &setup, &err)) {
         rc = mgi_cli_fail(cmd, "%s", err.msg);
         goto done;
     }
@@ -229,13 +204,13 @@ int mgi_cmd_identify(int argc, char **argv)
         goto done;
     if (mgi_axis_analytic_tf(&setup, op.input ? MGI_AXIS_INPUT_FORCE : MGI_AXIS_INPUT_BASE, &tf,
                              &err)) {
-        rc = mgi_cli_fail(cmd, "%s: %s", op.scenario, err.msg);
+        rc = mgi_cli_fail(cmd, "%s: %s", op.a.scenario, err.msg);
         goto done;
     }
     if (!mgi_tf_is_stable(&tf)) { /* a sweep of an unstable loop measures nothing */
         rc = mgi_cli_fail(cmd, "%s: the loop's continuous model is unstable (closed-loop poles "
                           "in the right half-plane); raise the controller's stiffness or "
-                          "damping", op.scenario);
+                          "damping", op.a.scenario);
         goto done;
     }
     rc = identify(&op, &setup, &tf, lo, hi);

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "cli/cli.h"
+#include "cli/sim_args.h"
 #include "cli/six_cmd.h"
 #include "mgiso/json.h"
 #include "mgiso/plot.h"
@@ -36,92 +37,18 @@ static void help(void)
          "                 RMS over 0.1 s windows on a log axis\n"
          "  --quiet        no text summary, no progress bar\n"
          "Examples: examples/lorentz-1dof.cfg, magnet-1dof-lab.cfg,\n"
-         "          feedforward-1dof.cfg, shuttle-mix.cfg");
+         "          feedforward-1dof.cfg, shuttle-mix.cfg\n\n"
+         "A scenario with a `sixdof` group runs the 6-DOF prototype (examples/\n"
+         "lab-liftoff.cfg, lab-isolation.cfg, orbit-shuttle.cfg, learjet.cfg): the\n"
+         "platform on its magnets, the base moved in 6 DOF, a gravity profile, the\n"
+         "coupled or independent controller. --out DIR then holds timeseries.csv\n"
+         "(every --decimate-th step, default 10) and summary.json, --plot DIR/gaps.png.\n"
+         "Its summary keys: liftoff_time_s (null if never), touchdowns_after_liftoff,\n"
+         "settle_time_s, max_gap_error_m (last 10%), max_current_a, payload_rms and\n"
+         "base_rms per DOF (last half; g or rad/s^2), attenuation_db, contact counts.");
 }
 
-typedef struct {
-    const char *scenario, *out;
-    mgi_scenario_opts o;
-    long decimate;
-    bool json, plot, quiet;
-} options;
-
-static int parse(int argc, char **argv, options *op)
-{
-    static const struct option opts[] = {
-        { "duration", required_argument, 0, 'd' }, { "seed", required_argument, 0, 's' },
-        { "out", required_argument, 0, 'o' },      { "decimate", required_argument, 0, 'n' },
-        { "json", no_argument, 0, 'j' },           { "plot", no_argument, 0, 'p' },
-        { "quiet", no_argument, 0, 'q' },          { "help", no_argument, 0, 'H' },
-        { 0, 0, 0, 0 }
-    };
-    long seed;
-    int c;
-    optind = 1;
-    opterr = 0;
-    while ((c = getopt_long(argc, argv, ":", opts, NULL)) != -1) {
-        bool ok = true;
-        switch (c) {
-        case 'd':
-            ok = mgi_cli_double(cmd, "--duration", optarg, MGI_RANGE_CLOSED(1e-6, 1e7, "1e-6 to 1e7 s"),
-                                &op->o.duration_s);
-            op->o.has_duration = true;
-            break;
-        case 's':
-            ok = mgi_cli_long(cmd, "--seed", optarg, 0, 4294967295L, &seed);
-            op->o.seed = (unsigned long)seed;
-            op->o.has_seed = true;
-            break;
-        case 'o': op->out = optarg; break;
-        case 'n': ok = mgi_cli_long(cmd, "--decimate", optarg, 1, 1000000000L, &op->decimate); break;
-        case 'j': op->json = true; break;
-        case 'p': op->plot = true; break;
-        case 'q': op->quiet = true; break;
-        case 'H': help(); return -1;
-        default: return mgi_cli_bad_option(cmd, c, argv);
-        }
-        if (!ok)
-            return MGI_EXIT_USAGE;
-    }
-    if (optind >= argc)
-        return mgi_cli_fail(cmd, "a SCENARIO file is required (see 'mgiso simulate --help')");
-    op->scenario = argv[optind++];
-    if (optind < argc)
-        return mgi_cli_fail(cmd, "unexpected argument '%s' (see 'mgiso simulate --help')",
-                            argv[optind]);
-    if (op->plot && !op->out)
-        return mgi_cli_fail(cmd, "--plot needs --out DIR (the plot is DIR/timeseries.png)");
-    return 0;
-}
-
-/* DIR must exist as a writable folder, or be creatable in one. */
-static bool out_dir_ok(const char *dir)
-{
-    struct stat sb;
-    if (stat(dir, &sb) == 0)
-        return S_ISDIR(sb.st_mode) && access(dir, W_OK | X_OK) == 0
-                   ? true
-                   : (mgi_cli_fail(cmd, "--out '%s': not a writable folder (accepted: a "
-                                   "writable folder, or a new one in an existing folder)", dir),
-                      false);
-    char probe[4096];
-    snprintf(probe, sizeof probe, "%s/x", dir);
-    /* The folder would be created: its parent must be writable. */
-    char parent[4096];
-    snprintf(parent, sizeof parent, "%s", dir);
-    char *slash = strrchr(parent, '/');
-    if (slash && slash[1] == '\0') {
-        *slash = '\0';
-        slash = strrchr(parent, '/');
-    }
-    const char *p = slash ? (slash == parent ? "/" : (*slash = '\0', parent)) : ".";
-    if (access(p, W_OK | X_OK) != 0) {
-        mgi_cli_fail(cmd, "--out '%s': cannot create it (accepted: a writable folder, or a "
-                     "new one in an existing folder)", dir);
-        return false;
-    }
-    return true;
-}
+typedef mgi_simulate_args options;
 
 /* --- time series and plot -------------------------------------------------- */
 
@@ -355,15 +282,15 @@ static int simulate(const options *op, mgi_axis_sim *sim, recorder *rec)
 
 int mgi_cmd_simulate(int argc, char **argv)
 {
-    /* A scenario with a root `sixdof` group runs the 6-DOF prototype. */
-    if (mgi_six_cmd_wants(argc, argv))
-        return mgi_six_cmd_simulate(argc, argv);
-    options op = { .decimate = 1 };
-    int rc = parse(argc, argv, &op);
+    options op = { 0 };
+    int rc = mgi_simulate_args_parse(argc, argv, &op, help);
     if (rc)
         return rc < 0 ? MGI_EXIT_OK : rc;
-    if (op.out && !out_dir_ok(op.out))
-        return MGI_EXIT_USAGE;
+    /* A scenario with a root `sixdof` group runs the 6-DOF prototype. */
+    if (mgi_six_cmd_wants(op.scenario))
+        return mgi_six_cmd_simulate(&op);
+    if (op.decimate == 0)
+        op.decimate = 1;
     mgi_axis_setup setup;
     mgi_axis_sim sim;
     mgi_error err;

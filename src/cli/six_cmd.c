@@ -1,7 +1,9 @@
-/* mgiso simulate / identify for 6-DOF scenarios. */
+/* mgiso simulate / identify for 6-DOF scenarios (a file with a root
+ * `sixdof` group); the options are parsed in cli/sim_args.c. */
 #include "cli/six_cmd.h"
 
 #include <complex.h>
+#include <errno.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
@@ -16,31 +18,14 @@
 #include "mgiso/six_scenario.h"
 #include "mgiso/units.h"
 
-bool mgi_six_cmd_wants(int argc, char **argv)
+bool mgi_six_cmd_wants(const char *scenario)
 {
-    for (int i = 1; i < argc; i++) {
-        struct stat st;
-        if (argv[i][0] != '-' && stat(argv[i], &st) == 0 && S_ISREG(st.st_mode))
-            return mgi_six_scenario_is_sixdof(argv[i]);
-    }
-    return false;
+    struct stat st;
+    return stat(scenario, &st) == 0 && S_ISREG(st.st_mode) && mgi_six_scenario_is_sixdof(scenario);
 }
 
 /* --- simulate ------------------------------------------------------------- */
 
-static void simulate_help(void)
-{
-    puts("usage: mgiso simulate SIXDOF.cfg [--duration S] [--seed N] [--out DIR]\n"
-         "                      [--decimate N] [--json] [--plot] [--quiet]\n\n"
-         "Runs a 6-DOF scenario (a file with a `sixdof` group, see examples/lab-liftoff.cfg):\n"
-         "payload rigid body on its magnets, base moved in 6 DOF, gravity profile, the\n"
-         "coupled or independent flight controller at its rate. With --out writes\n"
-         "DIR/timeseries.csv (every --decimate-th step, default 10) and DIR/summary.json,\n"
-         "with --plot also DIR/gaps.png. Human summary on stderr, or JSON on stdout\n"
-         "with --json. Summary keys: liftoff_time_s (null if never), touchdowns_after_liftoff,\n"
-         "settle_time_s, max_gap_error_m (last 10%), max_current_a, payload_rms and base_rms\n"
-         "per DOF (last half; g or rad/s^2), attenuation_db per DOF, contact counts.");
-}
 
 typedef struct {
     FILE *csv;
@@ -89,60 +74,13 @@ static void sink_sample(void *ctx, const mgi_six_sample *s)
     k->n++;
 }
 
-typedef struct {
-    const char *scenario, *out;
-    double duration;
-    long seed, decimate;
-    bool json, plot, quiet;
-} sim_opts;
-
-static int parse_simulate(int argc, char **argv, sim_opts *o)
-{
-    static const struct option opts[] = {
-        { "duration", required_argument, 0, 'd' }, { "seed", required_argument, 0, 's' },
-        { "out", required_argument, 0, 'o' },      { "decimate", required_argument, 0, 'n' },
-        { "json", no_argument, 0, 'j' },           { "plot", no_argument, 0, 'p' },
-        { "quiet", no_argument, 0, 'q' },          { "help", no_argument, 0, 'H' },
-        { 0, 0, 0, 0 }
-    };
-    const char *cmd = "simulate";
-    int c;
-    optind = 1;
-    opterr = 0;
-    while ((c = getopt_long(argc, argv, ":", opts, NULL)) != -1) {
-        bool ok = true;
-        switch (c) {
-        case 'd': ok = mgi_cli_double(cmd, "--duration", optarg, MGI_RANGE_CLOSED(1e-3, 1e6, "1e-3..1e6 s"), &o->duration); break;
-        case 's': ok = mgi_cli_long(cmd, "--seed", optarg, 0, 4294967295L, &o->seed); break;
-        case 'o': o->out = optarg; break;
-        case 'n': ok = mgi_cli_long(cmd, "--decimate", optarg, 1, 1000000, &o->decimate); break;
-        case 'j': o->json = true; break;
-        case 'p': o->plot = true; break;
-        case 'q': o->quiet = true; break;
-        case 'H': simulate_help(); return -1;
-        default: return mgi_cli_bad_option(cmd, c, argv);
-        }
-        if (!ok)
-            return MGI_EXIT_USAGE;
-    }
-    if (optind != argc - 1)
-        return mgi_cli_fail(cmd, "one scenario file expected (see 'mgiso simulate --help')");
-    o->scenario = argv[optind];
-    if (o->plot && !o->out)
-        return mgi_cli_fail(cmd, "--plot needs --out DIR (the plot is DIR/gaps.png)");
-    struct stat st;
-    if (o->out && (stat(o->out, &st) != 0 || !S_ISDIR(st.st_mode)))
-        return mgi_cli_fail(cmd, "--out %s: not an existing folder", o->out);
-    return MGI_EXIT_OK;
-}
-
 static FILE *open_in(const char *dir, const char *name, char *path, size_t n)
 {
     snprintf(path, n, "%s/%s", dir, name);
     return fopen(path, "w");
 }
 
-static int write_outputs(const sim_opts *o, const mgi_six_scenario *sc, const mgi_six_summary *sum,
+static int write_outputs(const mgi_simulate_args *o, const mgi_six_scenario *sc, const mgi_six_summary *sum,
                          sim_sink *k)
 {
     char path[4096];
@@ -161,19 +99,20 @@ static int write_outputs(const sim_opts *o, const mgi_six_scenario *sc, const mg
         if (mgi_six_plot_gaps(path, "6-DOF magnet gaps", k->t, k->gap, k->n, k->n_mag, &err))
             return mgi_cli_runtime("simulate", "%s", err.msg);
     }
+    /* The summary as JSON on stdout, or else as text on stderr. */
     if (o->json)
         mgi_six_summary_json(stdout, o->scenario, sc, sum);
-    if (!o->quiet)
+    else if (!o->quiet)
         mgi_six_summary_text(stderr, o->scenario, sc, sum);
     return MGI_EXIT_OK;
 }
 
-int mgi_six_cmd_simulate(int argc, char **argv)
+int mgi_six_cmd_simulate(const mgi_simulate_args *args)
 {
-    sim_opts o = { .duration = NAN, .seed = -1, .decimate = 10 };
-    int rc = parse_simulate(argc, argv, &o);
-    if (rc)
-        return rc < 0 ? MGI_EXIT_OK : rc;
+    mgi_simulate_args o = *args;
+    if (o.decimate == 0)
+        o.decimate = 10;
+    int rc = MGI_EXIT_OK;
     mgi_six_scenario *sc = malloc(sizeof *sc);
     sim_sink k = { 0 };
     mgi_error err;
@@ -183,11 +122,15 @@ int mgi_six_cmd_simulate(int argc, char **argv)
         rc = mgi_cli_fail("simulate", "%s", err.msg);
         goto done;
     }
-    if (!isnan(o.duration))
-        sc->duration_s = o.duration;
-    if (o.seed >= 0)
-        sc->seed = (unsigned long)o.seed;
+    if (o.o.has_duration)
+        sc->duration_s = o.o.duration_s;
+    if (o.o.has_seed)
+        sc->seed = o.o.seed;
     char path[4096];
+    if (o.out && mkdir(o.out, 0777) != 0 && errno != EEXIST) {
+        rc = mgi_cli_runtime("simulate", "--out '%s': cannot create it", o.out);
+        goto done;
+    }
     if (o.out && !(k.csv = open_in(o.out, "timeseries.csv", path, sizeof path))) {
         rc = mgi_cli_runtime("simulate", "%s: cannot write", path);
         goto done;
@@ -233,63 +176,6 @@ done:
 
 /* --- identify ------------------------------------------------------------- */
 
-static void identify_help(void)
-{
-    puts("usage: mgiso identify SIXDOF.cfg [--f-min HZ] [--f-max HZ] [--points N]\n"
-         "                      [--input x|y|z|rx|ry|rz|all] [--json] [--plot FILE]\n\n"
-         "Stepped-sine test of the simulated 6-DOF closed loop: the base is shaken in one\n"
-         "DOF at a time (1e-4 m or 4e-4 rad), every payload DOF is fitted after settling.\n"
-         "CSV on stdout, one row per frequency, input and output DOF:\n"
-         "  freq_hz,input,output,magnitude,phase_deg,analytic_magnitude,analytic_phase_deg\n"
-         "where analytic is the 1-DOF eq (19) model (mgiso response --model feedforward)\n"
-         "with the DOF's fn_hz, zeta and base_highpass_hz, on the diagonal only (0 off it).\n"
-         "The scenario's own base motion is replaced; gravity, sensors and control kept.\n"
-         "--plot FILE (.png/.svg): |T| diagonal and the largest cross term per input.");
-}
-
-typedef struct {
-    const char *scenario, *plot;
-    double f_min, f_max;
-    long points;
-    int input; /* 0..5, 6 = all */
-    bool json;
-} id_opts;
-
-static int parse_identify(int argc, char **argv, id_opts *o)
-{
-    static const struct option opts[] = {
-        { "f-min", required_argument, 0, 'a' }, { "f-max", required_argument, 0, 'b' },
-        { "points", required_argument, 0, 'n' }, { "input", required_argument, 0, 'i' },
-        { "json", no_argument, 0, 'j' },        { "plot", required_argument, 0, 'p' },
-        { "help", no_argument, 0, 'H' },        { 0, 0, 0, 0 }
-    };
-    static const char *const inputs[] = { "x", "y", "z", "rx", "ry", "rz", "all", NULL };
-    const char *cmd = "identify";
-    int c;
-    optind = 1;
-    opterr = 0;
-    while ((c = getopt_long(argc, argv, ":", opts, NULL)) != -1) {
-        bool ok = true;
-        switch (c) {
-        case 'a': ok = mgi_cli_double(cmd, "--f-min", optarg, MGI_RANGE_POSITIVE("> 0 Hz"), &o->f_min); break;
-        case 'b': ok = mgi_cli_double(cmd, "--f-max", optarg, MGI_RANGE_POSITIVE("> 0 Hz"), &o->f_max); break;
-        case 'n': ok = mgi_cli_long(cmd, "--points", optarg, 1, 200, &o->points); break;
-        case 'i': ok = mgi_cli_choice(cmd, "--input", optarg, inputs, &o->input); break;
-        case 'j': o->json = true; break;
-        case 'p': ok = mgi_cli_plot_path(cmd, "--plot", optarg); o->plot = optarg; break;
-        case 'H': identify_help(); return -1;
-        default: return mgi_cli_bad_option(cmd, c, argv);
-        }
-        if (!ok)
-            return MGI_EXIT_USAGE;
-    }
-    if (optind != argc - 1)
-        return mgi_cli_fail(cmd, "one scenario file expected (see 'mgiso identify --help')");
-    o->scenario = argv[optind];
-    if (!(o->f_max > o->f_min))
-        return mgi_cli_fail(cmd, "--f-max %g must exceed --f-min %g", o->f_max, o->f_min);
-    return MGI_EXIT_OK;
-}
 
 static void analytic(const mgi_six_scenario *sc, int dof, double f_hz, double *mag, double *ph)
 {
@@ -337,12 +223,25 @@ static void print_rows(const mgi_six_scenario *sc, const double *freq, const dou
         printf("\n]\n");
 }
 
-int mgi_six_cmd_identify(int argc, char **argv)
+int mgi_six_cmd_identify(const mgi_identify_args *a)
 {
-    id_opts o = { .f_min = 0.1, .f_max = 20.0, .points = 12, .input = 6 };
-    int rc = parse_identify(argc, argv, &o);
-    if (rc)
-        return rc < 0 ? MGI_EXIT_OK : rc;
+    static const char *const inputs[] = { "x", "y", "z", "rx", "ry", "rz", "all", NULL };
+    const char *cmd = "identify";
+    struct {
+        double f_min, f_max;
+        long points;
+        int input; /* 0..5, 6 = all */
+    } o = { a->f_min > 0 ? a->f_min : 0.1, a->f_max > 0 ? a->f_max : 20.0,
+            a->points > 0 ? a->points : 12, 6 };
+    if (a->input && !mgi_cli_choice(cmd, "--input", a->input, inputs, &o.input))
+        return MGI_EXIT_USAGE;
+    if (o.points > 200)
+        return mgi_cli_fail(cmd, "--points %ld: out of range (accepted: 1 to 200 for 6-DOF)",
+                            o.points);
+    if (!(o.f_max > o.f_min))
+        return mgi_cli_fail(cmd, "--f-max %g: out of range (accepted: > --f-min %g Hz)", o.f_max,
+                            o.f_min);
+    int rc = MGI_EXIT_OK;
     mgi_six_scenario *sc = malloc(sizeof *sc);
     size_t nf = (size_t)o.points;
     double *freq = malloc(nf * sizeof *freq);
@@ -352,7 +251,7 @@ int mgi_six_cmd_identify(int argc, char **argv)
         rc = mgi_cli_runtime("identify", "no memory");
         goto done;
     }
-    if (mgi_six_scenario_load(o.scenario, sc, &err)) {
+    if (mgi_six_scenario_load(a->scenario, sc, &err)) {
         rc = mgi_cli_fail("identify", "%s", err.msg);
         goto done;
     }
@@ -378,11 +277,11 @@ int mgi_six_cmd_identify(int argc, char **argv)
     free(row);
     if (rc)
         goto done;
-    if (o.plot && mgi_six_plot_transmissibility(o.plot, "6-DOF transmissibility", freq, t, nf, &err)) {
+    if (a->plot && mgi_six_plot_transmissibility(a->plot, "6-DOF transmissibility", freq, t, nf, &err)) {
         rc = mgi_cli_runtime("identify", "%s", err.msg);
         goto done;
     }
-    print_rows(sc, freq, t, nf, in0, in1, o.json);
+    print_rows(sc, freq, t, nf, in0, in1, a->json);
 done:
     free(sc);
     free(freq);
