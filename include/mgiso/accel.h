@@ -1,0 +1,73 @@
+/* Triaxial acceleration records (PIMS PAD or CSV), read as a stream of
+ * fixed-size blocks so that memory does not grow with the record's length.
+ *
+ * Samples come out in SI (m/s^2); g and micro-g exist only in the files.
+ * Every sample is checked while it is read: finite values, and time steps
+ * of 1/fs within half a sample (a step the format cannot resolve, e.g. a
+ * float32 time stamp far from TimeZero, is accepted). A bad file yields
+ * MGI_EFORMAT (or MGI_EINVAL for a missing file) with one line naming the
+ * file, the record and the accepted range; a failing read yields MGI_EIO.
+ */
+#ifndef MGISO_ACCEL_H
+#define MGISO_ACCEL_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "mgiso/status.h"
+
+#define MGI_ACCEL_BLOCK 4096
+
+typedef enum { MGI_ACCEL_PAD, MGI_ACCEL_CSV } mgi_accel_format;
+
+/* Units of a CSV file's acceleration columns. MGI_UNITS_UNSET: not declared. */
+typedef enum { MGI_UNITS_UNSET = -1, MGI_UNITS_G, MGI_UNITS_M_S2, MGI_UNITS_UG } mgi_accel_units;
+
+/* Factor from a file's units to m/s^2. */
+double mgi_accel_units_to_m_s2(mgi_accel_units u);
+
+typedef struct {
+    mgi_accel_format format;
+    double sample_rate_hz;
+    size_t n_samples;
+    double t0_s;      /* first time stamp (PAD: seconds after TimeZero) */
+    double cutoff_hz; /* PAD CutoffFreq; 0 when unknown (CSV) */
+    char sensor_id[64];
+    char time_zero[64];
+    char coord_system[64]; /* the data coordinate system's name */
+} mgi_accel_info;
+
+typedef struct {
+    size_t n; /* samples in this block; 0 at the end of the record */
+    double t_s[MGI_ACCEL_BLOCK];
+    double a_m_s2[3][MGI_ACCEL_BLOCK];
+} mgi_accel_block;
+
+typedef struct mgi_accel_reader mgi_accel_reader;
+
+/* Opens a PAD data file (its header is PATH.header; PATH may also name the
+ * header itself) or a CSV file (name ending in .csv, units required).
+ * PAD files are in g: units must be MGI_UNITS_UNSET or MGI_UNITS_G. */
+mgi_status mgi_accel_open(const char *path, mgi_accel_units units, mgi_accel_reader **out,
+                          mgi_error *err);
+/* A CSV record from an open stream (which must be seekable: it is read
+ * twice, first to find the sample rate from the time span). name is used
+ * in messages. The stream stays the caller's. */
+mgi_status mgi_accel_open_csv_stream(FILE *f, const char *name, mgi_accel_units units,
+                                     mgi_accel_reader **out, mgi_error *err);
+
+const mgi_accel_info *mgi_accel_info_of(const mgi_accel_reader *r);
+
+/* The next block, owned by the reader and valid until the next call.
+ * (*blk)->n == 0 at the end. */
+mgi_status mgi_accel_next(mgi_accel_reader *r, const mgi_accel_block **blk, mgi_error *err);
+
+/* Callback form: calls sink for every block until the end or an error
+ * (a non-zero return from sink stops the loop and is returned). */
+typedef mgi_status (*mgi_accel_sink)(void *ctx, const mgi_accel_block *blk, mgi_error *err);
+mgi_status mgi_accel_for_each(mgi_accel_reader *r, mgi_accel_sink sink, void *ctx,
+                              mgi_error *err);
+
+void mgi_accel_close(mgi_accel_reader *r);
+
+#endif

@@ -1,0 +1,245 @@
+/* Record analysis shared by `mgiso analyze` and `mgiso predict`. */
+#include "cli/record.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli/cli.h"
+#include "mgiso/json.h"
+#include "mgiso/oto.h"
+#include "mgiso/units.h"
+
+int mgi_rec_exit(const char *cmd, mgi_status st, const mgi_error *err)
+{
+    if (st == MGI_OK)
+        return MGI_EXIT_OK;
+    if (st == MGI_EINVAL || st == MGI_EFORMAT)
+        return mgi_cli_fail(cmd, "%s", err->msg);
+    return mgi_cli_runtime(cmd, "%s", err->msg);
+}
+
+bool mgi_rec_units(const char *cmd, const char *text, mgi_accel_units *out)
+{
+    static const char *const names[] = { "g", "m/s2", "ug", NULL };
+    int i;
+    if (!mgi_cli_choice(cmd, "--units", text, names, &i))
+        return false;
+    *out = (mgi_accel_units)i;
+    return true;
+}
+
+int mgi_rec_open(const char *cmd, const mgi_rec_opts *o, mgi_accel_reader **r)
+{
+    mgi_error err;
+    return mgi_rec_exit(cmd, mgi_accel_open(o->path, o->units, r, &err), &err);
+}
+
+int mgi_rec_segments(const char *cmd, const mgi_rec_opts *o, const mgi_accel_info *info,
+                     size_t *nfft, size_t *noverlap)
+{
+    const size_t n = info->n_samples;
+    if (n < 2)
+        return mgi_cli_fail(cmd, "%s: %zu record (accepted: at least 2 for a spectrum)",
+                            o->path, n);
+    if (o->nfft > 0 && (size_t)o->nfft > n)
+        return mgi_cli_fail(cmd, "--nfft %ld: longer than the record's %zu samples (accepted: "
+                            "2 to %zu)", o->nfft, n, n);
+    *nfft = o->nfft > 0 ? (size_t)o->nfft : mgi_welch_default_nfft(info->sample_rate_hz, n);
+    *noverlap = (size_t)floor((double)*nfft * o->overlap);
+    if (*noverlap >= *nfft)
+        *noverlap = *nfft - 1;
+    return MGI_EXIT_OK;
+}
+
+int mgi_rec_stream(const char *cmd, mgi_accel_reader *r, mgi_rec_push_fn push, void *ctx)
+{
+    for (;;) {
+        const mgi_accel_block *b;
+        mgi_error err;
+        mgi_status st = mgi_accel_next(r, &b, &err);
+        if (st)
+            return mgi_rec_exit(cmd, st, &err);
+        if (b->n == 0)
+            return MGI_EXIT_OK;
+        const double *x[3] = { b->a_m_s2[0], b->a_m_s2[1], b->a_m_s2[2] };
+        push(ctx, x, b->n);
+    }
+}
+
+static void push_welch(void *ctx, const double *const *a, size_t n)
+{
+    mgi_welch_push(ctx, a, n);
+}
+
+void mgi_rec_psd_free(mgi_rec_psd *p)
+{
+    for (int c = 0; c < MGI_REC_CH; c++) {
+        free(p->psd_g2hz[c]);
+        p->psd_g2hz[c] = NULL;
+    }
+}
+
+/* Averaged densities of the three axes in g^2/Hz, and their sum. */
+static int collect(const char *cmd, const mgi_welch *w, mgi_rec_psd *out)
+{
+    mgi_error err;
+    const double to_g2 = 1.0 / (MGI_G0_M_S2 * MGI_G0_M_S2);
+    for (int c = 0; c < MGI_REC_CH; c++) {
+        out->psd_g2hz[c] = malloc(out->n_freq * sizeof(double));
+        if (!out->psd_g2hz[c])
+            return mgi_cli_runtime(cmd, "out of memory");
+    }
+    for (size_t c = 0; c < 3; c++) {
+        mgi_status st = mgi_welch_psd(w, c, out->psd_g2hz[c], &err);
+        if (st)
+            return mgi_rec_exit(cmd, st, &err);
+    }
+    for (size_t k = 0; k < out->n_freq; k++) {
+        double s = 0.0;
+        for (int c = 0; c < 3; c++) {
+            out->psd_g2hz[c][k] *= to_g2;
+            s += out->psd_g2hz[c][k];
+        }
+        out->psd_g2hz[3][k] = s;
+    }
+    return MGI_EXIT_OK;
+}
+
+int mgi_rec_psd_run(const char *cmd, const mgi_rec_opts *o, mgi_welch_segment_fn on_segment,
+                    void *ctx, mgi_rec_psd *out)
+{
+    mgi_accel_reader *r = NULL;
+    mgi_welch *w = NULL;
+    mgi_error err;
+    memset(out, 0, sizeof *out);
+    int rc = mgi_rec_open(cmd, o, &r);
+    if (rc)
+        return rc;
+    out->info = *mgi_accel_info_of(r);
+    if ((rc = mgi_rec_segments(cmd, o, &out->info, &out->nfft, &out->noverlap)))
+        goto out;
+    const mgi_welch_config cfg = { 3, out->nfft, out->noverlap, out->info.sample_rate_hz,
+                                   on_segment, ctx };
+    if ((rc = mgi_rec_exit(cmd, mgi_welch_create(&cfg, &w, &err), &err)) ||
+        (rc = mgi_rec_stream(cmd, r, push_welch, w)))
+        goto out;
+    out->n_freq = mgi_welch_n_freq(w);
+    out->df_hz = mgi_welch_df_hz(w);
+    out->n_segments = mgi_welch_n_segments(w);
+    rc = collect(cmd, w, out);
+out:
+    if (rc)
+        mgi_rec_psd_free(out);
+    mgi_welch_free(w);
+    mgi_accel_close(r);
+    return rc;
+}
+
+size_t mgi_rec_oto(const double *const *psd_g2hz, size_t n_psd, size_t n_freq, double df_hz,
+                   double *rows)
+{
+    const mgi_oto_band *bands;
+    const size_t nb = mgi_oto_iss_requirement(&bands), nc = n_psd + 5;
+    size_t n_rows = 0;
+    for (size_t b = 0; b < nb; b++) {
+        double *row = rows + n_rows * nc, rms = 0.0;
+        size_t bins = 0;
+        for (size_t c = 0; c < n_psd; c++)
+            row[3 + c] = rms = mgi_oto_band_rms(psd_g2hz[c], n_freq, df_hz, bands[b].lower_hz,
+                                                bands[b].upper_hz, &bins);
+        if (bins == 0)
+            continue;
+        row[0] = bands[b].lower_hz;
+        row[1] = bands[b].center_hz;
+        row[2] = bands[b].upper_hz;
+        row[3 + n_psd] = bands[b].limit_m_s2 / MGI_G0_M_S2;
+        row[4 + n_psd] = rms <= row[3 + n_psd];
+        n_rows++;
+    }
+    return n_rows;
+}
+
+/* --- Tables --------------------------------------------------------------- */
+
+static void write_csv(FILE *f, const mgi_rec_col *cols, size_t n_cols, const double *data,
+                      size_t n_rows)
+{
+    for (size_t c = 0; c < n_cols; c++)
+        fprintf(f, "%s%s", c ? "," : "", cols[c].name);
+    fputc('\n', f);
+    for (size_t r = 0; r < n_rows; r++) {
+        for (size_t c = 0; c < n_cols; c++) {
+            const double v = data[r * n_cols + c];
+            if (c)
+                fputc(',', f);
+            if (cols[c].is_flag)
+                fputs(v != 0.0 ? "true" : "false", f);
+            else
+                fprintf(f, "%.9g", v);
+        }
+        fputc('\n', f);
+    }
+}
+
+static void write_meta(mgi_json *j, const mgi_rec_meta *m)
+{
+    static const char *const formats[] = { "pad", "csv" };
+    const mgi_accel_info *in = m->info;
+    mgi_json_key(j, "record");
+    mgi_json_begin_object(j);
+    mgi_json_kv_string(j, "command", m->command);
+    mgi_json_kv_string(j, "file", m->path);
+    mgi_json_kv_string(j, "format", formats[in->format]);
+    mgi_json_kv_number(j, "sample_rate_hz", in->sample_rate_hz);
+    mgi_json_kv_int(j, "n_samples", (long long)in->n_samples);
+    mgi_json_kv_number(j, "duration_s", (double)in->n_samples / in->sample_rate_hz);
+    if (in->format == MGI_ACCEL_PAD) {
+        mgi_json_kv_string(j, "sensor_id", in->sensor_id);
+        mgi_json_kv_string(j, "time_zero", in->time_zero);
+        mgi_json_kv_string(j, "coordinate_system", in->coord_system);
+        mgi_json_kv_number(j, "cutoff_hz", in->cutoff_hz);
+    }
+    if (m->psd) {
+        mgi_json_kv_int(j, "nfft", (long long)m->psd->nfft);
+        mgi_json_kv_int(j, "noverlap", (long long)m->psd->noverlap);
+        mgi_json_kv_int(j, "segments", (long long)m->psd->n_segments);
+        mgi_json_kv_number(j, "df_hz", m->psd->df_hz);
+    }
+    mgi_json_end_object(j);
+}
+
+static void write_json(FILE *f, const mgi_rec_meta *meta, const mgi_rec_col *cols,
+                       size_t n_cols, const double *data, size_t n_rows)
+{
+    mgi_json j;
+    mgi_json_init(&j, f, 2);
+    mgi_json_begin_object(&j);
+    if (meta)
+        write_meta(&j, meta);
+    mgi_json_key(&j, "rows");
+    mgi_json_begin_array(&j);
+    for (size_t r = 0; r < n_rows; r++) {
+        mgi_json_begin_object(&j);
+        for (size_t c = 0; c < n_cols; c++) {
+            const double v = data[r * n_cols + c];
+            if (cols[c].is_flag)
+                mgi_json_kv_bool(&j, cols[c].name, v != 0.0);
+            else
+                mgi_json_kv_number(&j, cols[c].name, v);
+        }
+        mgi_json_end_object(&j);
+    }
+    mgi_json_end_array(&j);
+    mgi_json_end_object(&j);
+    mgi_json_finish(&j);
+}
+
+void mgi_rec_write_table(FILE *f, bool json, const mgi_rec_meta *meta, const mgi_rec_col *cols,
+                         size_t n_cols, const double *data, size_t n_rows)
+{
+    if (json)
+        write_json(f, meta, cols, n_cols, data, n_rows);
+    else
+        write_csv(f, cols, n_cols, data, n_rows);
+}

@@ -1,0 +1,84 @@
+/* What `mgiso analyze` and `mgiso predict` share: opening a record,
+ * streaming it into the analysis, the per-axis Welch PSD in g^2/Hz, the
+ * one-third-octave table, and writing a table as CSV or JSON.
+ *
+ * Every function returns an exit code (MGI_EXIT_OK, or MGI_EXIT_USAGE for a
+ * bad file or option, MGI_EXIT_RUNTIME otherwise) after printing one line.
+ */
+#ifndef MGISO_CLI_RECORD_H
+#define MGISO_CLI_RECORD_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdio.h>
+
+#include "mgiso/accel.h"
+#include "mgiso/status.h"
+#include "mgiso/welch.h"
+
+/* Channels of a PSD: x, y, z and their sum. */
+#define MGI_REC_CH 4
+
+typedef struct {
+    const char *path;
+    mgi_accel_units units;
+    long nfft;      /* 0: the default of mgi_welch_default_nfft */
+    double overlap; /* fraction of nfft, [0, 1) */
+} mgi_rec_opts;
+
+typedef struct {
+    mgi_accel_info info;
+    size_t nfft, noverlap, n_segments, n_freq;
+    double df_hz;
+    double *psd_g2hz[MGI_REC_CH]; /* n_freq values each */
+} mgi_rec_psd;
+
+/* Exit code for a library status: bad input 2, anything else 1. */
+int mgi_rec_exit(const char *cmd, mgi_status st, const mgi_error *err);
+
+int mgi_rec_open(const char *cmd, const mgi_rec_opts *o, mgi_accel_reader **r);
+
+/* Segment length and overlap for a record of info->n_samples. */
+int mgi_rec_segments(const char *cmd, const mgi_rec_opts *o, const mgi_accel_info *info,
+                     size_t *nfft, size_t *noverlap);
+
+/* Pushes every block's three axes (m/s^2) to push(). */
+typedef void (*mgi_rec_push_fn)(void *ctx, const double *const *a_m_s2, size_t n);
+int mgi_rec_stream(const char *cmd, mgi_accel_reader *r, mgi_rec_push_fn push, void *ctx);
+
+/* The whole PSD pipeline; on_segment (may be NULL) sees each segment's
+ * densities in (m/s^2)^2/Hz for x, y, z. */
+int mgi_rec_psd_run(const char *cmd, const mgi_rec_opts *o, mgi_welch_segment_fn on_segment,
+                    void *ctx, mgi_rec_psd *out);
+void mgi_rec_psd_free(mgi_rec_psd *p);
+
+/* One-third-octave rows of the ISS requirement's bands that hold a bin:
+ * lower, centre, upper (Hz), then RMS (g) of each of n_psd densities on
+ * the same grid, then the limit (g) and ok (the last density within the
+ * limit). rows must hold 46 x (n_psd + 5) values; returns the row count. */
+size_t mgi_rec_oto(const double *const *psd_g2hz, size_t n_psd, size_t n_freq, double df_hz,
+                   double *rows);
+
+/* Table output. A column is a number, or a flag written true/false. */
+typedef struct {
+    const char *name;
+    bool is_flag;
+} mgi_rec_col;
+
+/* Optional JSON "record" description, written before the rows. */
+typedef struct {
+    const char *command;
+    const char *path;
+    const mgi_accel_info *info;
+    const mgi_rec_psd *psd; /* may be NULL (no spectral analysis) */
+} mgi_rec_meta;
+
+/* CSV: the header line, then rows (%.9g). JSON: {"record": ..., "rows":
+ * [{name: value, ...}, ...]}. data is row-major, n_rows x n_cols. */
+void mgi_rec_write_table(FILE *f, bool json, const mgi_rec_meta *meta, const mgi_rec_col *cols,
+                         size_t n_cols, const double *data, size_t n_rows);
+
+/* Parses --units. */
+bool mgi_rec_units(const char *cmd, const char *text, mgi_accel_units *out);
+
+#endif

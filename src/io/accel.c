@@ -1,0 +1,441 @@
+/* Streamed triaxial acceleration records: PIMS PAD and CSV. */
+#include "mgiso/accel.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <float.h>
+#include <math.h>
+#include <stdbool.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
+
+#include "mgiso/pad.h"
+#include "mgiso/units.h"
+
+#define CSV_LINE_MAX 1024
+static const char csv_header[] = "t_s,ax,ay,az";
+
+struct mgi_accel_reader {
+    mgi_accel_info info;
+    char name[1024]; /* the data file, for messages */
+    FILE *f;
+    bool own_f;
+    double to_m_s2;
+    size_t index;  /* samples delivered so far */
+    double t_prev; /* last time stamp, s */
+    long line;     /* CSV: number of the last line read */
+    mgi_accel_block blk;
+    unsigned char raw[MGI_ACCEL_BLOCK * MGI_PAD_RECORD_BYTES];
+};
+
+static const char *const axis_name[4] = { "t", "x", "y", "z" };
+
+double mgi_accel_units_to_m_s2(mgi_accel_units u)
+{
+    switch (u) {
+    case MGI_UNITS_M_S2: return 1.0;
+    case MGI_UNITS_UG: return 1e-6 * MGI_G0_M_S2;
+    default: return MGI_G0_M_S2;
+    }
+}
+
+const mgi_accel_info *mgi_accel_info_of(const mgi_accel_reader *r) { return &r->info; }
+
+void mgi_accel_close(mgi_accel_reader *r)
+{
+    if (!r)
+        return;
+    if (r->own_f && r->f)
+        fclose(r->f);
+    free(r);
+}
+
+static mgi_status reader_new(const char *name, mgi_accel_reader **out, mgi_error *err)
+{
+    *out = calloc(1, sizeof **out);
+    if (!*out)
+        return mgi_error_set(err, MGI_ENOMEM, "%s: out of memory", name);
+    snprintf((*out)->name, sizeof (*out)->name, "%s", name);
+    return MGI_OK;
+}
+
+/* --- Shared sample checks ------------------------------------------------ */
+
+/* Spacing of float32 values near t: a PAD time stamp is no finer. */
+static double f32_ulp(double t)
+{
+    int e;
+    frexp(fabs(t), &e);
+    return ldexp(1.0, e - 24);
+}
+
+/* Each step must be 1/fs within half a sample, beyond what the stored time
+ * stamps can resolve (res). This rejects time that does not increase and
+ * gaps, which Welch's method would silently smear. */
+static mgi_status check_step(mgi_accel_reader *r, double t, size_t rec, double res,
+                             mgi_error *err)
+{
+    const double T = 1.0 / r->info.sample_rate_hz, dt = t - r->t_prev;
+    if (rec > 1 && !(fabs(dt - T) <= 0.5 * T + res)) {
+        if (dt <= 0.0)
+            return mgi_error_set(err, MGI_EFORMAT, "%s: record %zu: time %.9g s does not "
+                                 "increase from %.9g s (accepted: increasing time)", r->name,
+                                 rec, t, r->t_prev);
+        return mgi_error_set(err, MGI_EFORMAT, "%s: record %zu: time step %.6g s at t = %.9g s "
+                             "(accepted: 1/SampleRate = %.6g s within half a sample; a gap or "
+                             "a wrong sample rate)", r->name, rec, dt, t, T);
+    }
+    r->t_prev = t;
+    return MGI_OK;
+}
+
+static mgi_status check_finite(const mgi_accel_reader *r, const double v[4], size_t rec,
+                               mgi_error *err)
+{
+    for (int k = 0; k < 4; k++)
+        if (!isfinite(v[k]))
+            return mgi_error_set(err, MGI_EFORMAT, "%s: record %zu: %s = %g (accepted: finite "
+                                 "numbers)", r->name, rec, axis_name[k], v[k]);
+    return MGI_OK;
+}
+
+static void store(mgi_accel_reader *r, size_t i, const double v[4])
+{
+    r->blk.t_s[i] = v[0];
+    for (int k = 0; k < 3; k++)
+        r->blk.a_m_s2[k][i] = v[k + 1] * r->to_m_s2;
+}
+
+/* --- PAD ----------------------------------------------------------------- */
+
+static double le_float(const unsigned char *p)
+{
+    uint32_t u = (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 |
+                 (uint32_t)p[3] << 24;
+    float f;
+    memcpy(&f, &u, sizeof f);
+    return f;
+}
+
+static mgi_status pad_size(mgi_accel_reader *r, mgi_error *err)
+{
+    struct stat sb;
+    if (fstat(fileno(r->f), &sb) != 0 || !S_ISREG(sb.st_mode))
+        return mgi_error_set(err, MGI_EINVAL, "%s: not a regular file (accepted: a PAD data "
+                             "file)", r->name);
+    if (sb.st_size == 0)
+        return mgi_error_set(err, MGI_EFORMAT, "%s: empty file (accepted: one or more %d-byte "
+                             "records t, x, y, z float32)", r->name, MGI_PAD_RECORD_BYTES);
+    if (sb.st_size % MGI_PAD_RECORD_BYTES)
+        return mgi_error_set(err, MGI_EFORMAT, "%s: size %lld bytes is not a multiple of the "
+                             "%d-byte record t, x, y, z float32 (truncated, or not a PAD "
+                             "file)", r->name, (long long)sb.st_size, MGI_PAD_RECORD_BYTES);
+    r->info.n_samples = (size_t)(sb.st_size / MGI_PAD_RECORD_BYTES);
+    return MGI_OK;
+}
+
+static mgi_status pad_first_time(mgi_accel_reader *r, mgi_error *err)
+{
+    unsigned char b[4];
+    if (fread(b, 1, 4, r->f) != 4 || fseek(r->f, 0, SEEK_SET) != 0)
+        return mgi_error_set(err, MGI_EIO, "%s: read error", r->name);
+    r->info.t0_s = le_float(b);
+    return MGI_OK;
+}
+
+static mgi_status pad_open(const char *data, const char *header, mgi_accel_reader *r,
+                           mgi_error *err)
+{
+    mgi_pad_header h;
+    mgi_status st = mgi_pad_header_read(header, &h, err);
+    if (st)
+        return st;
+    r->info.format = MGI_ACCEL_PAD;
+    r->info.sample_rate_hz = h.sample_rate_hz;
+    r->info.cutoff_hz = h.cutoff_hz;
+    snprintf(r->info.sensor_id, sizeof r->info.sensor_id, "%s", h.sensor_id);
+    snprintf(r->info.time_zero, sizeof r->info.time_zero, "%s", h.time_zero);
+    snprintf(r->info.coord_system, sizeof r->info.coord_system, "%s", h.data_coords.name);
+    r->to_m_s2 = MGI_G0_M_S2;
+    r->f = fopen(data, "rb");
+    if (!r->f)
+        return mgi_error_set(err, MGI_EINVAL, "%s: cannot open (%s) (accepted: a readable PAD "
+                             "data file)", data, strerror(errno));
+    r->own_f = true;
+    if ((st = pad_size(r, err)))
+        return st;
+    return pad_first_time(r, err);
+}
+
+static mgi_status pad_next(mgi_accel_reader *r, mgi_error *err)
+{
+    size_t want = r->info.n_samples - r->index;
+    if (want > MGI_ACCEL_BLOCK)
+        want = MGI_ACCEL_BLOCK;
+    if (want && fread(r->raw, MGI_PAD_RECORD_BYTES, want, r->f) != want)
+        return mgi_error_set(err, MGI_EIO, "%s: read error after record %zu (file changed?)",
+                             r->name, r->index);
+    for (size_t i = 0; i < want; i++) {
+        const unsigned char *p = r->raw + i * MGI_PAD_RECORD_BYTES;
+        const double v[4] = { le_float(p), le_float(p + 4), le_float(p + 8), le_float(p + 12) };
+        const size_t rec = r->index + i + 1;
+        mgi_status st;
+        if ((st = check_finite(r, v, rec, err)) ||
+            (st = check_step(r, v[0], rec, 2.0 * f32_ulp(v[0]), err)))
+            return st;
+        store(r, i, v);
+    }
+    r->blk.n = want;
+    r->index += want;
+    return MGI_OK;
+}
+
+/* --- CSV ----------------------------------------------------------------- */
+
+/* The next line that is not blank or a '#' comment, without its end of
+ * line. *got is false at the end of the file. */
+static mgi_status csv_line(mgi_accel_reader *r, char *buf, bool *got, mgi_error *err)
+{
+    for (;;) {
+        if (!fgets(buf, CSV_LINE_MAX, r->f)) {
+            *got = false;
+            return ferror(r->f) ? mgi_error_set(err, MGI_EIO, "%s: read error", r->name)
+                                : MGI_OK;
+        }
+        r->line++;
+        /* fgets stops only at a newline, so a line that ends early without
+         * one (and not at the end of the file) is too long or holds a NUL. */
+        size_t n = strlen(buf);
+        if ((n == 0 || buf[n - 1] != '\n') && !feof(r->f)) {
+            if (n == CSV_LINE_MAX - 1)
+                return mgi_error_set(err, MGI_EFORMAT, "%s:%ld: line too long (accepted: up "
+                                     "to %d characters)", r->name, r->line, CSV_LINE_MAX - 2);
+            return mgi_error_set(err, MGI_EFORMAT, "%s:%ld: NUL byte (accepted: text)",
+                                 r->name, r->line);
+        }
+        buf[strcspn(buf, "\r\n")] = '\0';
+        const char *p = buf;
+        while (isspace((unsigned char)*p))
+            p++;
+        if (*p && *p != '#') {
+            *got = true;
+            return MGI_OK;
+        }
+    }
+}
+
+static mgi_status csv_fields(const mgi_accel_reader *r, const char *line, double v[4],
+                             mgi_error *err)
+{
+    const char *p = line;
+    for (int k = 0; k < 4; k++) {
+        char *end = NULL;
+        errno = 0;
+        v[k] = strtod(p, &end);
+        if (end == p)
+            return mgi_error_set(err, MGI_EFORMAT, "%s:%ld: column %s is not a number "
+                                 "(accepted: 4 numbers t_s,ax,ay,az)", r->name, r->line,
+                                 axis_name[k]);
+        while (*end == ' ' || *end == '\t')
+            end++;
+        const char want = k < 3 ? ',' : '\0';
+        if (*end != want)
+            return mgi_error_set(err, MGI_EFORMAT, "%s:%ld: %s after column %s (accepted: 4 "
+                                 "numbers t_s,ax,ay,az)", r->name, r->line,
+                                 *end ? "unexpected text" : "missing columns", axis_name[k]);
+        p = end + (k < 3);
+    }
+    return MGI_OK;
+}
+
+/* Checks the header line and leaves the stream at the first data line. */
+static mgi_status csv_header_line(mgi_accel_reader *r, char *buf, mgi_error *err)
+{
+    bool got;
+    mgi_status st = csv_line(r, buf, &got, err);
+    if (st)
+        return st;
+    if (!got)
+        return mgi_error_set(err, MGI_EFORMAT, "%s: empty file (accepted: a header line %s, "
+                             "then rows)", r->name, csv_header);
+    char squeezed[CSV_LINE_MAX];
+    size_t n = 0;
+    for (const char *p = buf; *p; p++)
+        if (!isspace((unsigned char)*p))
+            squeezed[n++] = *p;
+    squeezed[n] = '\0';
+    if (strcmp(squeezed, csv_header) != 0)
+        return mgi_error_set(err, MGI_EFORMAT, "%s:%ld: header '%.60s' (accepted: %s)", r->name,
+                             r->line, buf, csv_header);
+    return MGI_OK;
+}
+
+/* First pass: every row parsed and checked, counted, and the sample rate
+ * taken from the time span (a CSV file does not state it). */
+static mgi_status csv_scan(mgi_accel_reader *r, mgi_error *err)
+{
+    char buf[CSV_LINE_MAX];
+    double v[4], t_last = 0.0;
+    bool got = true;
+    size_t n = 0;
+    mgi_status st = csv_header_line(r, buf, err);
+    while (!st && !(st = csv_line(r, buf, &got, err)) && got) {
+        if ((st = csv_fields(r, buf, v, err)) || (st = check_finite(r, v, n + 1, err)))
+            break;
+        if (n == 0)
+            r->info.t0_s = v[0];
+        else if (!(v[0] > t_last))
+            st = mgi_error_set(err, MGI_EFORMAT, "%s:%ld: time %.9g s does not increase from "
+                               "%.9g s (accepted: increasing time)", r->name, r->line, v[0],
+                               t_last);
+        t_last = v[0];
+        n++;
+    }
+    if (st)
+        return st;
+    if (n < 2)
+        return mgi_error_set(err, MGI_EFORMAT, "%s: %zu data rows (accepted: at least 2, to "
+                             "give the sample rate)", r->name, n);
+    r->info.n_samples = n;
+    r->info.sample_rate_hz = (double)(n - 1) / (t_last - r->info.t0_s);
+    if (!isfinite(r->info.sample_rate_hz))
+        return mgi_error_set(err, MGI_EFORMAT, "%s: time span %g s too short (accepted: a "
+                             "positive span)", r->name, t_last - r->info.t0_s);
+    if (fseek(r->f, 0, SEEK_SET) != 0)
+        return mgi_error_set(err, MGI_EIO, "%s: cannot seek (accepted: a regular file)", r->name);
+    r->line = 0;
+    return csv_header_line(r, buf, err);
+}
+
+static mgi_status csv_next(mgi_accel_reader *r, mgi_error *err)
+{
+    char buf[CSV_LINE_MAX];
+    size_t i = 0;
+    while (i < MGI_ACCEL_BLOCK && r->index + i < r->info.n_samples) {
+        bool got;
+        double v[4];
+        const size_t rec = r->index + i + 1;
+        mgi_status st = csv_line(r, buf, &got, err);
+        if (!st && !got)
+            st = mgi_error_set(err, MGI_EIO, "%s: file shrank while read", r->name);
+        if (st || (st = csv_fields(r, buf, v, err)) || (st = check_finite(r, v, rec, err)) ||
+            (st = check_step(r, v[0], rec, 1e-12 * fabs(v[0]), err)))
+            return st;
+        store(r, i++, v);
+    }
+    r->blk.n = i;
+    r->index += i;
+    return MGI_OK;
+}
+
+static mgi_status csv_units(const char *name, mgi_accel_units units, mgi_error *err)
+{
+    if (units < MGI_UNITS_G || units > MGI_UNITS_UG)
+        return mgi_error_set(err, MGI_EINVAL, "%s: CSV units not declared (accepted: g, m/s2 "
+                             "or ug, e.g. --units g)", name);
+    return MGI_OK;
+}
+
+mgi_status mgi_accel_open_csv_stream(FILE *f, const char *name, mgi_accel_units units,
+                                     mgi_accel_reader **out, mgi_error *err)
+{
+    mgi_accel_reader *r = NULL;
+    mgi_status st;
+    *out = NULL;
+    if ((st = csv_units(name, units, err)) || (st = reader_new(name, &r, err)))
+        return st;
+    r->f = f;
+    r->info.format = MGI_ACCEL_CSV;
+    r->to_m_s2 = mgi_accel_units_to_m_s2(units);
+    if ((st = csv_scan(r, err))) {
+        mgi_accel_close(r);
+        return st;
+    }
+    *out = r;
+    return MGI_OK;
+}
+
+/* --- Opening by name ------------------------------------------------------ */
+
+static bool ends_with(const char *s, const char *suffix)
+{
+    size_t n = strlen(s), m = strlen(suffix);
+    return n >= m && strcasecmp(s + n - m, suffix) == 0;
+}
+
+static mgi_status open_csv_path(const char *path, mgi_accel_units units, mgi_accel_reader **out,
+                                mgi_error *err)
+{
+    mgi_status st = csv_units(path, units, err);
+    if (st)
+        return st;
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return mgi_error_set(err, MGI_EINVAL, "%s: cannot open (%s) (accepted: a readable CSV "
+                             "file)", path, strerror(errno));
+    if ((st = mgi_accel_open_csv_stream(f, path, units, out, err))) {
+        fclose(f);
+        return st;
+    }
+    (*out)->own_f = true;
+    return MGI_OK;
+}
+
+mgi_status mgi_accel_open(const char *path, mgi_accel_units units, mgi_accel_reader **out,
+                          mgi_error *err)
+{
+    char data[1024], header[1024 + 8];
+    *out = NULL;
+    if (ends_with(path, ".csv"))
+        return open_csv_path(path, units, out, err);
+    if (units != MGI_UNITS_UNSET && units != MGI_UNITS_G)
+        return mgi_error_set(err, MGI_EINVAL, "%s: PAD files are in g (accepted: no units, or "
+                             "g; other units apply to CSV files)", path);
+    if (strlen(path) >= sizeof data)
+        return mgi_error_set(err, MGI_EINVAL, "%.60s...: path too long (accepted: up to %zu "
+                             "characters)", path, sizeof data - 1);
+    snprintf(data, sizeof data, "%s", path);
+    if (ends_with(data, ".header"))
+        data[strlen(data) - 7] = '\0';
+    snprintf(header, sizeof header, "%s.header", data);
+    FILE *probe = fopen(header, "rb");
+    if (!probe)
+        return mgi_error_set(err, MGI_EINVAL, "%s: no PAD header %s beside it, and not a .csv "
+                             "file (accepted: a PAD data file with its .header, or FILE.csv)",
+                             data, header);
+    fclose(probe);
+    mgi_accel_reader *r = NULL;
+    mgi_status st = reader_new(data, &r, err);
+    if (!st && (st = pad_open(data, header, r, err)))
+        mgi_accel_close(r);
+    if (!st)
+        *out = r;
+    return st;
+}
+
+/* --- Iteration ------------------------------------------------------------ */
+
+mgi_status mgi_accel_next(mgi_accel_reader *r, const mgi_accel_block **blk, mgi_error *err)
+{
+    *blk = &r->blk;
+    r->blk.n = 0;
+    if (r->index >= r->info.n_samples)
+        return MGI_OK;
+    return r->info.format == MGI_ACCEL_PAD ? pad_next(r, err) : csv_next(r, err);
+}
+
+mgi_status mgi_accel_for_each(mgi_accel_reader *r, mgi_accel_sink sink, void *ctx,
+                              mgi_error *err)
+{
+    for (;;) {
+        const mgi_accel_block *b;
+        mgi_status st = mgi_accel_next(r, &b, err);
+        if (st || b->n == 0)
+            return st;
+        if ((st = sink(ctx, b, err)))
+            return st;
+    }
+}
