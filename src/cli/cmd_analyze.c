@@ -153,7 +153,7 @@ static int run_psd(const options *o)
     }
     if (o->plot && p.n_freq > 1 && (rc = plot_psd(o->plot, &p, f)))
         goto out;
-    const mgi_rec_meta meta = { cmd, o->rec.path, &p.info, &p };
+    const mgi_rec_meta meta = { cmd, o->rec.path, &p.info, &p, NULL, NULL };
     mgi_rec_write_table(stdout, o->json, &meta, cols, 5, rows, p.n_freq);
 out:
     free(rows);
@@ -163,34 +163,6 @@ out:
 }
 
 /* --- One-third-octave bands -------------------------------------------------- */
-
-static int plot_oto(const char *path, const double *rows, size_t n)
-{
-    const mgi_oto_band *req;
-    const size_t nr = mgi_oto_iss_requirement(&req);
-    double *buf = malloc((3 * n + 3 * nr) * sizeof *buf);
-    if (!buf)
-        return mgi_cli_runtime(cmd, "out of memory");
-    double *lo = buf, *hi = buf + n, *v = buf + 2 * n, *rlo = buf + 3 * n, *rhi = rlo + nr,
-           *rv = rhi + nr;
-    for (size_t i = 0; i < n; i++) {
-        lo[i] = rows[9 * i];
-        hi[i] = rows[9 * i + 2];
-        v[i] = rows[9 * i + 6];
-    }
-    for (size_t i = 0; i < nr; i++) {
-        rlo[i] = req[i].lower_hz;
-        rhi[i] = req[i].upper_hz;
-        rv[i] = req[i].limit_m_s2 / MGI_G0_M_S2;
-    }
-    const mgi_plot_bands bars = { lo, hi, v, n, "measured (vector sum)" };
-    const mgi_plot_bands lim = { rlo, rhi, rv, nr, "ISS vibratory requirement" };
-    mgi_error err;
-    int rc = plot_status(mgi_plot_oto(path, "One-third-octave band RMS", "RMS acceleration (g)",
-                                      &bars, 1, &lim, &err), &err);
-    free(buf);
-    return rc;
-}
 
 static int run_oto(const options *o)
 {
@@ -213,10 +185,13 @@ static int run_oto(const options *o)
     const double *psd[MGI_REC_CH] = { p.psd_g2hz[0], p.psd_g2hz[1], p.psd_g2hz[2],
                                       p.psd_g2hz[3] };
     const size_t n = mgi_rec_oto(psd, MGI_REC_CH, p.n_freq, p.df_hz, rows);
+    static const size_t value_col[1] = { 6 };
+    static const char *const label[1] = { "measured (vector sum)" };
     if (o->plot && n > 0)
-        rc = plot_oto(o->plot, rows, n);
+        rc = mgi_rec_plot_oto(cmd, o->plot, "One-third-octave band RMS", rows, n, 9, value_col,
+                              label, 1);
     if (!rc) {
-        const mgi_rec_meta meta = { cmd, o->rec.path, &p.info, &p };
+        const mgi_rec_meta meta = { cmd, o->rec.path, &p.info, &p, NULL, NULL };
         mgi_rec_write_table(stdout, o->json, &meta, cols, 9, rows, n);
     }
     free(rows);
@@ -328,7 +303,7 @@ static int run_rms(const options *o)
     }
     if (o->plot && ctx.rows.n_rows > 1 && (rc = plot_rms(o->plot, &ctx.rows)))
         goto out;
-    const mgi_rec_meta meta = { cmd, o->rec.path, in, NULL };
+    const mgi_rec_meta meta = { cmd, o->rec.path, in, NULL, NULL, NULL };
     mgi_rec_write_table(stdout, o->json, &meta, cols, 6, ctx.rows.v, ctx.rows.n_rows);
 out:
     free(ctx.rows.v);
@@ -404,7 +379,7 @@ static int write_spec(const options *o, const spec_ctx *s, const mgi_rec_psd *p)
                 row[5] += row[2 + c] = seg[1 + c * nf + k];
         }
     }
-    const mgi_rec_meta meta = { cmd, o->rec.path, &p->info, p };
+    const mgi_rec_meta meta = { cmd, o->rec.path, &p->info, p, NULL, NULL };
     mgi_rec_write_table(stdout, o->json, &meta, cols, 6, rows, nt * nf);
     free(rows);
     return MGI_EXIT_OK;

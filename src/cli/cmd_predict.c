@@ -1,9 +1,295 @@
-/* mgiso predict: placeholder until its issue lands. */
+/* mgiso predict: the isolated environment a model would give on a measured
+ * record, in the frequency domain (TP-2984 figure 6's method): the payload's
+ * PSD is the measured base PSD times |T(j 2 pi f)|^2. */
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
 #include "cli/cli.h"
+#include "cli/record.h"
+#include "mgiso/models.h"
+#include "mgiso/oto.h"
+#include "mgiso/plot.h"
+#include "mgiso/units.h"
+
+static const char *const cmd = "predict";
+
+typedef struct {
+    mgi_rec_opts rec;
+    bool psd;
+    bool json;
+    bool have_model;
+    mgi_model_kind model;
+    mgi_model_params params;
+    const char *scenario;
+    const char *plot;
+} options;
+
+static void help(void)
+{
+    puts("usage: mgiso predict FILE (--model M [--fn HZ] [--zeta Z] [--zeta-passive Z]\n"
+         "                      [--beta B] [--mass KG] [--ff-scale-error E]\n"
+         "                      [--ff-highpass-hz HZ] | --scenario FILE.cfg)\n"
+         "                      [--oto | --psd] [--nfft N] [--overlap F] [--units U]\n"
+         "                      [--format csv|json] [--plot FILE.png|FILE.svg]\n\n"
+         "The predicted payload environment on the record FILE (PAD or CSV, as in\n"
+         "'mgiso analyze'). With --model, the payload PSD is the record's vector-sum\n"
+         "Welch PSD times |T(j 2 pi f)|^2, T the model's transmissibility (the models\n"
+         "and their options are those of 'mgiso response'; defaults fn 1 Hz, zeta 0.1,\n"
+         "zeta-passive 0.05, beta 0, mass 1 kg).\n\n"
+         "  --oto   (default) one-third-octave band RMS, base and payload, against the\n"
+         "          ISS requirement: band_lower_hz,band_center_hz,band_upper_hz,\n"
+         "          base_rms_g,payload_rms_g,requirement_g,ok (ok: payload within limit)\n"
+         "  --psd   freq_hz,base_psd_g2hz,transmissibility,payload_psd_g2hz\n\n"
+         "--scenario (the record driving a simulated base) needs the simulation layer.\n\n"
+         "example: mgiso predict data/sams/2014_10_22_09_36_36.324-2014_10_22_09_37_35.317"
+         ".121f03006 --model inertial-velocity --fn 0.1 --zeta 0.7 --plot predict.png");
+}
+
+static bool model_choice(const char *text, mgi_model_kind *out)
+{
+    const char *names[MGI_MODEL_COUNT + 1];
+    for (int k = 0; k < MGI_MODEL_COUNT; k++)
+        names[k] = mgi_model_name((mgi_model_kind)k);
+    names[MGI_MODEL_COUNT] = NULL;
+    int i;
+    if (!mgi_cli_choice(cmd, "--model", text, names, &i))
+        return false;
+    *out = (mgi_model_kind)i;
+    return true;
+}
+
+/* Model options: the ranges are checked as a whole by mgi_model_validate. */
+static bool model_option(int c, const char *arg, options *o)
+{
+    static const mgi_range any = MGI_RANGE_ANY("a finite number");
+    mgi_model_params *p = &o->params;
+    switch (c) {
+    case 'm': o->have_model = true; return model_choice(arg, &o->model);
+    case 'F': return mgi_cli_double(cmd, "--fn", arg, MGI_RANGE_POSITIVE("> 0 Hz"), &p->fn_hz);
+    case 'z': return mgi_cli_double(cmd, "--zeta", arg, MGI_RANGE_NONNEG(">= 0"), &p->zeta);
+    case 'Z':
+        return mgi_cli_double(cmd, "--zeta-passive", arg, MGI_RANGE_NONNEG(">= 0"),
+                              &p->zeta_passive);
+    case 'b': return mgi_cli_double(cmd, "--beta", arg, MGI_RANGE_NONNEG(">= 0"), &p->beta);
+    case 'M':
+        return mgi_cli_double(cmd, "--mass", arg, MGI_RANGE_POSITIVE("> 0 kg"), &p->mass_kg);
+    case 'e': return mgi_cli_double(cmd, "--ff-scale-error", arg, any, &p->ff_scale_error);
+    case 'h':
+        return mgi_cli_double(cmd, "--ff-highpass-hz", arg, MGI_RANGE_NONNEG(">= 0 Hz"),
+                              &p->ff_highpass_hz);
+    default: return false;
+    }
+}
+
+static int parse_rest(int argc, char **argv, options *o)
+{
+    if (optind >= argc)
+        return mgi_cli_fail(cmd, "no FILE given (accepted: a PAD data file or FILE.csv; see "
+                            "'mgiso predict --help')");
+    if (optind + 1 < argc)
+        return mgi_cli_fail(cmd, "unexpected argument '%s' (accepted: one FILE)",
+                            argv[optind + 1]);
+    o->rec.path = argv[optind];
+    if (o->have_model == (o->scenario != NULL))
+        return mgi_cli_fail(cmd, "give exactly one of --model and --scenario (see 'mgiso "
+                            "predict --help')");
+    mgi_error err;
+    if (o->have_model && mgi_model_validate(o->model, &o->params, &err))
+        return mgi_cli_fail(cmd, "--model %s: %s", mgi_model_name(o->model), err.msg);
+    return MGI_EXIT_OK;
+}
+
+static int parse(int argc, char **argv, options *o)
+{
+    static const struct option opts[] = {
+        { "model", required_argument, 0, 'm' },   { "fn", required_argument, 0, 'F' },
+        { "zeta", required_argument, 0, 'z' },    { "zeta-passive", required_argument, 0, 'Z' },
+        { "beta", required_argument, 0, 'b' },    { "mass", required_argument, 0, 'M' },
+        { "ff-scale-error", required_argument, 0, 'e' },
+        { "ff-highpass-hz", required_argument, 0, 'h' },
+        { "scenario", required_argument, 0, 's' }, { "oto", no_argument, 0, 'o' },
+        { "psd", no_argument, 0, 'p' },            { "nfft", required_argument, 0, 'n' },
+        { "overlap", required_argument, 0, 'v' }, { "units", required_argument, 0, 'u' },
+        { "format", required_argument, 0, 'f' }, { "plot", required_argument, 0, 'P' },
+        { "help", no_argument, 0, 'H' },          { 0, 0, 0, 0 }
+    };
+    static const char *const formats[] = { "csv", "json", NULL };
+    int c, format = 0, n_modes = 0;
+    optind = 1;
+    opterr = 0;
+    while ((c = getopt_long(argc, argv, ":", opts, NULL)) != -1) {
+        bool ok = true;
+        switch (c) {
+        case 's': o->scenario = optarg; break;
+        case 'o': n_modes++; o->psd = false; break;
+        case 'p': n_modes++; o->psd = true; break;
+        case 'n': ok = mgi_cli_long(cmd, "--nfft", optarg, 2, 1L << 30, &o->rec.nfft); break;
+        case 'v':
+            ok = mgi_cli_double(cmd, "--overlap", optarg,
+                                (mgi_range){ 0.0, 1.0, false, true, "0 <= F < 1" },
+                                &o->rec.overlap);
+            break;
+        case 'u': ok = mgi_rec_units(cmd, optarg, &o->rec.units); break;
+        case 'f': ok = mgi_cli_choice(cmd, "--format", optarg, formats, &format); break;
+        case 'P': ok = mgi_cli_plot_path(cmd, "--plot", optarg); o->plot = optarg; break;
+        case 'H': help(); return -1;
+        case '?': case ':': return mgi_cli_bad_option(cmd, c, argv);
+        default: ok = model_option(c, optarg, o); break;
+        }
+        if (!ok)
+            return MGI_EXIT_USAGE;
+    }
+    if (n_modes > 1)
+        return mgi_cli_fail(cmd, "--oto and --psd exclude each other (accepted: one of them)");
+    o->json = format == 1;
+    return parse_rest(argc, argv, o);
+}
+
+static void json_model(mgi_json *j, const void *ctx)
+{
+    const options *o = ctx;
+    const mgi_model_params *p = &o->params;
+    mgi_json_key(j, "model");
+    mgi_json_begin_object(j);
+    mgi_json_kv_string(j, "name", mgi_model_name(o->model));
+    mgi_json_kv_number(j, "fn_hz", mgi_model_uses_fn(o->model) ? p->fn_hz : 0.0);
+    mgi_json_kv_number(j, "zeta", mgi_model_uses_zeta(o->model) ? p->zeta : 0.0);
+    mgi_json_kv_number(j, "beta", mgi_model_uses_beta(o->model) ? p->beta : 0.0);
+    mgi_json_kv_number(j, "zeta_passive", p->zeta_passive);
+    mgi_json_kv_number(j, "mass_kg", p->mass_kg);
+    if (o->model == MGI_MODEL_FEEDFORWARD) {
+        mgi_json_kv_number(j, "ff_scale_error", p->ff_scale_error);
+        mgi_json_kv_number(j, "ff_highpass_hz", p->ff_highpass_hz);
+    }
+    mgi_json_end_object(j);
+}
+
+/* |T(j 2 pi f_k)| on the PSD's grid. */
+static int transmissibility(const options *o, const mgi_rec_psd *p, double *mag)
+{
+    mgi_tf tf;
+    mgi_error err;
+    mgi_status st = mgi_model_tf(o->model, MGI_QTY_TRANSMISSIBILITY, &o->params, &tf, &err);
+    if (st == MGI_EUNSTABLE)
+        return mgi_cli_runtime(cmd, "--model %s: %s", mgi_model_name(o->model), err.msg);
+    if (st)
+        return mgi_cli_fail(cmd, "--model %s: %s", mgi_model_name(o->model), err.msg);
+    for (size_t k = 0; k < p->n_freq; k++)
+        mag[k] = cabs(mgi_tf_eval_jw(&tf, MGI_TWO_PI * (double)k * p->df_hz));
+    return MGI_EXIT_OK;
+}
+
+static int plot_psd(const char *path, const double *rows, size_t n)
+{
+    double *buf = malloc(3 * n * sizeof *buf);
+    if (!buf)
+        return mgi_cli_runtime(cmd, "out of memory");
+    for (size_t k = 1; k < n; k++) {
+        buf[k - 1] = rows[4 * k];
+        buf[n + k - 1] = rows[4 * k + 1];
+        buf[2 * n + k - 1] = rows[4 * k + 3];
+    }
+    const mgi_plot_series s[2] = { { buf, buf + n, n - 1, "base (measured, vector sum)", 0 },
+                                   { buf, buf + 2 * n, n - 1, "payload (predicted)", 0 } };
+    mgi_plot_axes ax = { .title = "Predicted isolated PSD", .xlabel = "frequency (Hz)",
+                         .ylabel = "PSD (g^2/Hz)", .logx = true, .logy = true };
+    mgi_error err;
+    mgi_status st = mgi_plot_lines(path, &ax, s, 2, &err);
+    free(buf);
+    return st ? mgi_cli_runtime(cmd, "--plot: %s", err.msg) : MGI_EXIT_OK;
+}
+
+static int write_psd(const options *o, const mgi_rec_psd *p, const double *payload,
+                     const double *mag)
+{
+    static const mgi_rec_col cols[] = { { "freq_hz", false },
+                                        { "base_psd_g2hz", false },
+                                        { "transmissibility", false },
+                                        { "payload_psd_g2hz", false } };
+    double *rows = malloc(4 * p->n_freq * sizeof *rows);
+    if (!rows)
+        return mgi_cli_runtime(cmd, "out of memory");
+    for (size_t k = 0; k < p->n_freq; k++) {
+        double *r = rows + 4 * k;
+        r[0] = (double)k * p->df_hz;
+        r[1] = p->psd_g2hz[3][k];
+        r[2] = mag[k];
+        r[3] = payload[k];
+    }
+    int rc = o->plot && p->n_freq > 1 ? plot_psd(o->plot, rows, p->n_freq) : MGI_EXIT_OK;
+    if (!rc) {
+        const mgi_rec_meta meta = { cmd, o->rec.path, &p->info, p, json_model, o };
+        mgi_rec_write_table(stdout, o->json, &meta, cols, 4, rows, p->n_freq);
+    }
+    free(rows);
+    return rc;
+}
+
+static int write_oto(const options *o, const mgi_rec_psd *p, const double *payload)
+{
+    static const mgi_rec_col cols[] = {
+        { "band_lower_hz", false }, { "band_center_hz", false }, { "band_upper_hz", false },
+        { "base_rms_g", false },    { "payload_rms_g", false },  { "requirement_g", false },
+        { "ok", true }
+    };
+    static const size_t value_col[2] = { 3, 4 };
+    static const char *const labels[2] = { "base (measured, vector sum)",
+                                           "payload (predicted)" };
+    const mgi_oto_band *req;
+    const size_t nb = mgi_oto_iss_requirement(&req);
+    double *rows = malloc(nb * 7 * sizeof *rows);
+    if (!rows)
+        return mgi_cli_runtime(cmd, "out of memory");
+    const double *psd[2] = { p->psd_g2hz[3], payload };
+    const size_t n = mgi_rec_oto(psd, 2, p->n_freq, p->df_hz, rows);
+    int rc = MGI_EXIT_OK;
+    if (o->plot && n > 0)
+        rc = mgi_rec_plot_oto(cmd, o->plot, "Predicted isolated environment, one-third-octave "
+                              "bands", rows, n, 7, value_col, labels, 2);
+    if (!rc) {
+        const mgi_rec_meta meta = { cmd, o->rec.path, &p->info, p, json_model, o };
+        mgi_rec_write_table(stdout, o->json, &meta, cols, 7, rows, n);
+    }
+    free(rows);
+    return rc;
+}
+
+static int run_model(const options *o)
+{
+    mgi_rec_psd p;
+    int rc = mgi_rec_psd_run(cmd, &o->rec, NULL, NULL, &p);
+    if (rc)
+        return rc;
+    double *mag = malloc(p.n_freq * sizeof *mag), *payload = malloc(p.n_freq * sizeof *payload);
+    if (!mag || !payload) {
+        rc = mgi_cli_runtime(cmd, "out of memory");
+        goto out;
+    }
+    if ((rc = transmissibility(o, &p, mag)))
+        goto out;
+    for (size_t k = 0; k < p.n_freq; k++)
+        payload[k] = p.psd_g2hz[3][k] * mag[k] * mag[k];
+    rc = o->psd ? write_psd(o, &p, payload, mag) : write_oto(o, &p, payload);
+out:
+    free(mag);
+    free(payload);
+    mgi_rec_psd_free(&p);
+    return rc;
+}
 
 int mgi_cmd_predict(int argc, char **argv)
 {
-    (void)argc;
-    (void)argv;
-    return mgi_cli_runtime("predict", "not implemented yet");
+    options o = { .rec = { .units = MGI_UNITS_UNSET, .overlap = 0.5 } };
+    mgi_model_params_default(&o.params);
+    int rc = parse(argc, argv, &o);
+    if (rc)
+        return rc < 0 ? MGI_EXIT_OK : rc;
+    if (o.scenario)
+        return mgi_cli_runtime(cmd, "--scenario %s: time-domain prediction needs the "
+                               "simulation layer, which this build does not have yet (use "
+                               "--model)", o.scenario);
+    return run_model(&o);
 }

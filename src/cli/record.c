@@ -8,6 +8,7 @@
 #include "cli/cli.h"
 #include "mgiso/json.h"
 #include "mgiso/oto.h"
+#include "mgiso/plot_data.h"
 #include "mgiso/units.h"
 
 int mgi_rec_exit(const char *cmd, mgi_status st, const mgi_error *err)
@@ -160,6 +161,42 @@ size_t mgi_rec_oto(const double *const *psd_g2hz, size_t n_psd, size_t n_freq, d
     return n_rows;
 }
 
+int mgi_rec_plot_oto(const char *cmd, const char *path, const char *title, const double *rows,
+                     size_t n_rows, size_t n_cols, const size_t *value_col,
+                     const char *const *labels, size_t n_series)
+{
+    const mgi_oto_band *req;
+    const size_t nr = mgi_oto_iss_requirement(&req), n = n_rows;
+    mgi_plot_bands bars[4];
+    if (n_series > 4)
+        n_series = 4;
+    double *buf = malloc(((2 + n_series) * n + 3 * nr) * sizeof *buf);
+    if (!buf)
+        return mgi_cli_runtime(cmd, "out of memory");
+    double *lo = buf, *hi = buf + n, *rlo = buf + (2 + n_series) * n, *rhi = rlo + nr,
+           *rv = rhi + nr;
+    for (size_t i = 0; i < n; i++) {
+        lo[i] = rows[n_cols * i];
+        hi[i] = rows[n_cols * i + 2];
+    }
+    for (size_t s = 0; s < n_series; s++) {
+        double *v = buf + (2 + s) * n;
+        for (size_t i = 0; i < n; i++)
+            v[i] = rows[n_cols * i + value_col[s]];
+        bars[s] = (mgi_plot_bands){ lo, hi, v, n, labels[s] };
+    }
+    for (size_t i = 0; i < nr; i++) {
+        rlo[i] = req[i].lower_hz;
+        rhi[i] = req[i].upper_hz;
+        rv[i] = req[i].limit_m_s2 / MGI_G0_M_S2;
+    }
+    const mgi_plot_bands lim = { rlo, rhi, rv, nr, "ISS vibratory requirement" };
+    mgi_error err;
+    mgi_status st = mgi_plot_oto(path, title, "RMS acceleration (g)", bars, n_series, &lim, &err);
+    free(buf);
+    return st ? mgi_cli_runtime(cmd, "--plot: %s", err.msg) : MGI_EXIT_OK;
+}
+
 /* --- Tables --------------------------------------------------------------- */
 
 static void write_csv(FILE *f, const mgi_rec_col *cols, size_t n_cols, const double *data,
@@ -206,6 +243,8 @@ static void write_meta(mgi_json *j, const mgi_rec_meta *m)
         mgi_json_kv_int(j, "segments", (long long)m->psd->n_segments);
         mgi_json_kv_number(j, "df_hz", m->psd->df_hz);
     }
+    if (m->extra)
+        m->extra(j, m->extra_ctx);
     mgi_json_end_object(j);
 }
 

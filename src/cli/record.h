@@ -13,6 +13,7 @@
 #include <stdio.h>
 
 #include "mgiso/accel.h"
+#include "mgiso/json.h"
 #include "mgiso/status.h"
 #include "mgiso/welch.h"
 
@@ -59,6 +60,13 @@ void mgi_rec_psd_free(mgi_rec_psd *p);
 size_t mgi_rec_oto(const double *const *psd_g2hz, size_t n_psd, size_t n_freq, double df_hz,
                    double *rows);
 
+/* Plots OTO rows (as from mgi_rec_oto: columns 0 and 2 the band edges) as
+ * bars, series s taken from column value_col[s], against the ISS
+ * requirement's step line. */
+int mgi_rec_plot_oto(const char *cmd, const char *path, const char *title, const double *rows,
+                     size_t n_rows, size_t n_cols, const size_t *value_col,
+                     const char *const *labels, size_t n_series);
+
 /* Table output. A column is a number, or a flag written true/false. */
 typedef struct {
     const char *name;
@@ -71,6 +79,9 @@ typedef struct {
     const char *path;
     const mgi_accel_info *info;
     const mgi_rec_psd *psd; /* may be NULL (no spectral analysis) */
+    /* Optional: more keys of the "record" object (e.g. the model). */
+    void (*extra)(mgi_json *j, const void *ctx);
+    const void *extra_ctx;
 } mgi_rec_meta;
 
 /* CSV: the header line, then rows (%.9g). JSON: {"record": ..., "rows":

@@ -78,6 +78,8 @@ static void draw_bars(const mgi_plot_bands *b, size_t s, size_t n, double ybotto
         const double l = log10(b->lower_hz[i]), w = (log10(b->upper_hz[i]) - l) / (double)n;
         const double x0 = l + w * ((double)s + 0.08), x1 = l + w * ((double)s + 0.92);
         const double y = log10(v);
+        if (y <= ybottom)
+            continue;
         const PLFLT px[4] = { x0, x0, x1, x1 }, py[4] = { ybottom, y, y, ybottom };
         plfill(4, px, py);
     }
@@ -150,8 +152,10 @@ mgi_status mgi_plot_oto(const char *path, const char *title, const char *ylabel,
     mgi_status st = begin(path, err);
     if (st)
         return st;
-    /* Decades that hold every value, with room above for the legend. */
-    const double ylo = floor(log10(vlo)) - 0.3, yhi = ceil(log10(vhi)) + 0.8;
+    /* Decades that hold the values (at most 7 below the top), with room
+     * above for the legend. */
+    const double yhi = ceil(log10(vhi)) + 0.8;
+    const double ylo = fmax(floor(log10(vlo)) - 0.3, yhi - 7.8);
     plenv(log10(flo), log10(fhi), ylo, yhi, 0, 30);
     pllab("frequency (Hz)", ylabel ? ylabel : "", title ? title : "");
     for (size_t s = 0; s < n_bars; s++)
@@ -237,6 +241,7 @@ mgi_status mgi_plot_spectrogram(const char *path, const mgi_plot_image *img, mgi
     if ((st = begin(path, err)))
         goto out;
     colour_map();
+    pladv(0);
     plvpor(0.1, 0.82, 0.12, 0.9);
     plwind(img->t0_s, img->t1_s, img->f0_hz, img->f1_hz);
     plimage((const PLFLT *const *)rows, (PLINT)img->nt, (PLINT)img->nf, img->t0_s, img->t1_s,
