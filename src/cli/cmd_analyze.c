@@ -128,6 +128,8 @@ static int plot_psd(const char *path, const mgi_rec_psd *p, const double *f)
         s[c] = (mgi_plot_series){ f + 1, p->psd_g2hz[c] + 1, p->n_freq - 1, labels[c], 0 };
     mgi_plot_axes ax = { .title = "Welch PSD", .xlabel = "frequency (Hz)",
                          .ylabel = "PSD (g^2/Hz)", .logx = true, .logy = true };
+    const double *y[MGI_REC_CH] = { s[0].y, s[1].y, s[2].y, s[3].y };
+    mgi_rec_psd_limits(y, MGI_REC_CH, p->n_freq - 1, &ax.ymin, &ax.ymax);
     mgi_error err;
     return plot_status(mgi_plot_lines(path, &ax, s, MGI_REC_CH, &err), &err);
 }

@@ -196,6 +196,8 @@ static int plot_psd(const char *path, const double *rows, size_t n)
                                    { buf, buf + 2 * n, n - 1, "payload (predicted)", 0 } };
     mgi_plot_axes ax = { .title = "Predicted isolated PSD", .xlabel = "frequency (Hz)",
                          .ylabel = "PSD (g^2/Hz)", .logx = true, .logy = true };
+    const double *y[2] = { s[0].y, s[1].y };
+    mgi_rec_psd_limits(y, 2, n - 1, &ax.ymin, &ax.ymax);
     mgi_error err;
     mgi_status st = mgi_plot_lines(path, &ax, s, 2, &err);
     free(buf);

@@ -197,6 +197,18 @@ int mgi_rec_plot_oto(const char *cmd, const char *path, const char *title, const
     return st ? mgi_cli_runtime(cmd, "--plot: %s", err.msg) : MGI_EXIT_OK;
 }
 
+void mgi_rec_psd_limits(const double *const *y, size_t n_series, size_t n, double *ymin,
+                        double *ymax)
+{
+    double top = 0.0;
+    for (size_t s = 0; s < n_series; s++)
+        for (size_t i = 0; i < n; i++)
+            if (isfinite(y[s][i]))
+                top = fmax(top, y[s][i]);
+    *ymax = top > 0.0 ? pow(10.0, ceil(log10(top))) : 1.0;
+    *ymin = *ymax * 1e-10;
+}
+
 /* --- Tables --------------------------------------------------------------- */
 
 static void write_csv(FILE *f, const mgi_rec_col *cols, size_t n_cols, const double *data,

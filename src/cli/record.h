@@ -67,6 +67,11 @@ int mgi_rec_plot_oto(const char *cmd, const char *path, const char *title, const
                      size_t n_rows, size_t n_cols, const size_t *value_col,
                      const char *const *labels, size_t n_series);
 
+/* Log y limits for PSD plots: the top decade of the values and 10 decades
+ * below it (a record's quiet bands would otherwise squeeze the labels). */
+void mgi_rec_psd_limits(const double *const *y, size_t n_series, size_t n, double *ymin,
+                        double *ymax);
+
 /* Table output. A column is a number, or a flag written true/false. */
 typedef struct {
     const char *name;

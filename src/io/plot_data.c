@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <plplot/plplot.h>
+#include <plplot.h>
 
 #define MAX_BARS 4
 /* Colour map 0 slots: 0 background, 1 ink, 2.. series, 6 limit line. */
