@@ -1,0 +1,199 @@
+#!/bin/sh
+# mgiso analyze / predict on the real SAMS record: exact headers, values
+# against relations computed here with awk (vector sum, compliance, the
+# inertial-velocity closed form), the CSV export (via od) against the PAD
+# reader, plots, and every bad file and option: exit 2, nothing on stdout,
+# one line on stderr.
+set -u
+M=$1
+S=${MGI_SRC:-.}
+F="$S/data/sams/2014_10_22_09_36_36.324-2014_10_22_09_37_35.317.121f03006"
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+fails=0
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+
+bad() {
+    want=$1; shift
+    "$M" "$@" >"$T/out" 2>"$T/err"
+    rc=$?
+    [ $rc -eq "$want" ] || fail "exit $rc (want $want): $*"
+    [ -s "$T/out" ] && fail "stdout not empty: $*"
+    [ "$(wc -l <"$T/err")" -eq 1 ] || fail "stderr not one line: $* -> $(cat "$T/err")"
+}
+
+# --- headers and values ----------------------------------------------------
+"$M" analyze "$F" >"$T/oto.csv" || fail "analyze (default --oto)"
+[ "$(head -1 "$T/oto.csv")" = \
+  "band_lower_hz,band_center_hz,band_upper_hz,rms_x_g,rms_y_g,rms_z_g,rms_sum_g,requirement_g,ok" ] \
+  || fail "oto header"
+"$M" analyze "$F" --oto | cmp -s - "$T/oto.csv" || fail "--oto is the default"
+# Vector sum: rms_sum^2 = x^2 + y^2 + z^2; ok = rms_sum <= requirement.
+awk -F, 'NR > 1 { n++
+    s = sqrt($4^2 + $5^2 + $6^2)
+    if ((($7 - s) / s)^2 > 1e-14) { print "sum", NR; bad = 1 }
+    ok = ($7 <= $8) ? "true" : "false"
+    if ($9 != ok) { print "ok", NR; bad = 1 }
+    if (!($1 < $2 && $2 < $3)) { print "edges", NR; bad = 1 }
+} END { if (n < 20) bad = 1; exit bad }' "$T/oto.csv" || fail "oto values"
+
+"$M" analyze "$F" --psd >"$T/psd.csv" || fail "--psd"
+[ "$(head -1 "$T/psd.csv")" = "freq_hz,psd_x_g2hz,psd_y_g2hz,psd_z_g2hz,psd_sum_g2hz" ] \
+  || fail "psd header"
+# Default nfft: 16 s at 142 Hz -> 2048: 1025 bins at 142/2048 Hz.
+[ "$(wc -l <"$T/psd.csv")" -eq 1026 ] || fail "psd rows"
+awk -F, 'NR > 1 { k = NR - 2
+    if ((($1 - k * 142 / 2048))^2 > 1e-14) { print "freq", NR; bad = 1 }
+    s = $2 + $3 + $4
+    if (s > 0 && (($5 - s) / s)^2 > 1e-14) { print "sum", NR; bad = 1 }
+} END { exit bad }' "$T/psd.csv" || fail "psd values"
+"$M" analyze "$F" --psd --nfft 512 --overlap 0.75 | awk 'END { exit NR != 258 }' || fail "--nfft 512"
+
+"$M" analyze "$F" --rms-interval 10 >"$T/rms.csv" || fail "--rms-interval"
+[ "$(head -1 "$T/rms.csv")" = "t_start_s,t_end_s,rms_x_g,rms_y_g,rms_z_g,rms_sum_g" ] \
+  || fail "rms header"
+[ "$(wc -l <"$T/rms.csv")" -eq 6 ] || fail "rms rows (5 full 10 s intervals in 59 s)"
+
+"$M" analyze "$F" --spectrogram --nfft 256 >"$T/spec.csv" || fail "--spectrogram"
+[ "$(head -1 "$T/spec.csv")" = "t_s,freq_hz,psd_x_g2hz,psd_y_g2hz,psd_z_g2hz,psd_sum_g2hz" ] \
+  || fail "spectrogram header"
+# (8378 - 128) / 128 = 64 segments of 129 bins.
+[ "$(wc -l <"$T/spec.csv")" -eq $((64 * 129 + 1)) ] || fail "spectrogram rows"
+
+if command -v python3 >/dev/null; then
+    for mode in --oto --psd "--rms-interval 5" --spectrogram; do
+        # shellcheck disable=SC2086
+        "$M" analyze "$F" $mode --format json | python3 -c 'import json,sys; json.load(sys.stdin)' \
+          || fail "json $mode"
+    done
+    "$M" analyze "$F" --format json | python3 -c '
+import json, sys
+d = json.load(sys.stdin)
+r = d["record"]
+assert r["sample_rate_hz"] == 142 and r["n_samples"] == 8378 and r["nfft"] == 2048, r
+assert r["sensor_id"] == "121f03006" and r["coordinate_system"] == "SSAnalysis"
+assert isinstance(d["rows"][0]["ok"], bool)' || fail "json content"
+fi
+
+# --- CSV export (od, independent of mgiso) gives the same OTO --------------
+od -An -v -t f4 -w16 "$F" | awk 'BEGIN { print "t_s,ax,ay,az" }
+    { printf "%.9g,%.9g,%.9g,%.9g\n", $1, $2, $3, $4 }' >"$T/sams.csv"
+"$M" analyze "$T/sams.csv" --units g >"$T/oto_csv.csv" || fail "analyze csv"
+# od prints 8 significant digits: that rounding is a noise floor 1e-8 below
+# the loudest band (1.7e-5 g); above it the tables agree to 1e-5.
+top=$(awk -F, 'NR > 1 && $7 > m { m = $7 } END { print m }' "$T/oto.csv")
+paste -d, "$T/oto.csv" "$T/oto_csv.csv" | awk -F, -v top="$top" 'NR > 1 {
+    for (c = 4; c <= 7; c++) { d = $c - $(c + 9); if (d < 0) d = -d
+        if (d > 1e-5 * $c + 1e-8 * top) { print "csv vs pad", NR, c, $c, $(c + 9); bad = 1 } }
+} END { exit bad }' || fail "csv export OTO differs from PAD"
+# Units scale: the same record in micro-g.
+awk -F, 'NR == 1 { print; next } { printf "%s,%.9g,%.9g,%.9g\n", $1, $2 * 1e6, $3 * 1e6, $4 * 1e6 }' \
+    "$T/sams.csv" >"$T/sams_ug.csv"
+"$M" analyze "$T/sams_ug.csv" --units ug | paste -d, "$T/oto_csv.csv" - | awk -F, 'NR > 1 {
+    d = $7 - $16; if (d < 0) d = -d; if (d > 1e-6 * $7) bad = 1 } END { exit bad }' \
+    || fail "--units ug"
+
+# --- predict: payload = base x |T|^2, T of inertial-velocity in closed form
+"$M" predict "$F" --model inertial-velocity --fn 0.1 --zeta 0.7 --psd >"$T/pp.csv" \
+    || fail "predict --psd"
+[ "$(head -1 "$T/pp.csv")" = "freq_hz,base_psd_g2hz,transmissibility,payload_psd_g2hz" ] \
+  || fail "predict psd header"
+awk -F, 'NR > 1 { r = $1 / 0.1; z = 0.7
+    t = 1 / sqrt((1 - r*r)^2 + (2*z*r)^2)
+    if ((($3 - t) / t)^2 > 1e-14) { print "T", NR, $3, t; bad = 1 }
+    p = $2 * t * t
+    if (p > 0 && (($4 - p) / p)^2 > 1e-14) { print "payload", NR; bad = 1 }
+} END { exit bad }' "$T/pp.csv" || fail "predict vs closed form"
+"$M" predict "$F" --model inertial-velocity --fn 0.1 --zeta 0.7 >"$T/po.csv" || fail "predict"
+[ "$(head -1 "$T/po.csv")" = \
+  "band_lower_hz,band_center_hz,band_upper_hz,base_rms_g,payload_rms_g,requirement_g,ok" ] \
+  || fail "predict oto header"
+# base_rms_g is analyze's rms_sum_g; ok is the payload's compliance.
+paste -d, "$T/oto.csv" "$T/po.csv" | awk -F, 'NR > 1 {
+    if ($7 != $13) { print "base", NR; bad = 1 }
+    ok = ($14 <= $15) ? "true" : "false"; if ($16 != ok) { print "ok", NR; bad = 1 }
+    if ($2 > 0.3 && $14 >= $13) { print "not isolated", NR; bad = 1 }
+} END { exit bad }' || fail "predict oto values"
+"$M" predict "$F" --model passive --fn 1 --zeta 0.05 --format json \
+    | python3 -c 'import json,sys; d = json.load(sys.stdin); assert d["record"]["model"]["name"] == "passive"' \
+    || fail "predict json"
+
+# --- plots -------------------------------------------------------------------
+png() { [ "$(od -An -c -N4 "$1" | tr -d ' ')" = "211PNG" ] || fail "not a PNG: $1"; }
+"$M" analyze "$F" --plot "$T/o.png" >/dev/null && png "$T/o.png" || fail "oto plot"
+"$M" analyze "$F" --psd --plot "$T/p.png" >/dev/null && png "$T/p.png" || fail "psd plot"
+"$M" analyze "$F" --rms-interval 2 --plot "$T/r.png" >/dev/null && png "$T/r.png" || fail "rms plot"
+"$M" analyze "$F" --spectrogram --nfft 256 --plot "$T/s.png" >/dev/null && png "$T/s.png" \
+    || fail "spectrogram plot"
+"$M" predict "$F" --model inertial-velocity --fn 0.1 --zeta 0.7 --plot "$T/q.png" >/dev/null \
+    && png "$T/q.png" || fail "predict plot"
+"$M" predict "$F" --model inertial-velocity --psd --plot "$T/q.svg" >/dev/null \
+    && grep -q "<svg" "$T/q.svg" || fail "predict svg"
+
+# --- bad files ---------------------------------------------------------------
+H="$F.header"
+: >"$T/empty"; cp "$H" "$T/empty.header"
+bad 2 analyze "$T/empty"
+head -c 100 "$F" >"$T/trunc"; cp "$H" "$T/trunc.header"
+bad 2 analyze "$T/trunc"
+grep -q "multiple of the 16-byte record" "$T/err" || fail "truncated message"
+cp "$F" "$T/nohdr"
+bad 2 analyze "$T/nohdr"
+cp "$F" "$T/nosr"; grep -v SampleRate "$H" >"$T/nosr.header"
+bad 2 analyze "$T/nosr"
+grep -q "SampleRate" "$T/err" || fail "missing SampleRate message"
+cp "$F" "$T/negsr"; sed 's/142.00/-142/' "$H" >"$T/negsr.header"
+bad 2 analyze "$T/negsr"
+cp "$F" "$T/zsr"; sed 's/142.00/0/' "$H" >"$T/zsr.header"
+bad 2 analyze "$T/zsr"
+cp "$F" "$T/xml"; sed 's/<\/Gain>//' "$H" >"$T/xml.header"
+bad 2 analyze "$T/xml"
+# Two records: t = 0 then NaN; and t = 0 twice.
+printf '\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\300\177\0\0\0\0\0\0\0\0\0\0\0\0' >"$T/nan"
+cp "$H" "$T/nan.header"
+bad 2 analyze "$T/nan"
+grep -q "nan" "$T/err" || fail "nan message"
+head -c 32 /dev/zero >"$T/flat"; cp "$H" "$T/flat.header"
+bad 2 analyze "$T/flat"
+grep -q "does not increase" "$T/err" || fail "non-increasing message"
+bad 2 analyze "$T/missing.csv" --units g
+printf 't_s,ax,ay,az\n' >"$T/rows0.csv"
+bad 2 analyze "$T/rows0.csv" --units g
+printf 't_s,ax,ay,az\n0,1,2,3\n0.1,1,inf,3\n0.2,1,2,3\n' >"$T/inf.csv"
+bad 2 analyze "$T/inf.csv" --units g
+printf 't_s,ax,ay,az\n0,1,2,3\n0.1,1,2,3\n0.1,1,2,3\n' >"$T/dup.csv"
+bad 2 analyze "$T/dup.csv" --units g
+bad 2 analyze "$T/sams.csv"                 # units not declared
+bad 2 analyze "$F" --units ug               # PAD is in g
+bad 2 predict "$T/trunc" --model passive
+
+# --- bad options -------------------------------------------------------------
+bad 2 analyze
+bad 2 analyze "$F" "$F"
+bad 2 analyze "$F" --psd --oto
+bad 2 analyze "$F" --nfft 1
+bad 2 analyze "$F" --nfft 9000              # longer than the record
+bad 2 analyze "$F" --nfft 12x
+bad 2 analyze "$F" --overlap 1
+bad 2 analyze "$F" --overlap -0.1
+bad 2 analyze "$F" --units furlong
+bad 2 analyze "$F" --format xml
+bad 2 analyze "$F" --plot "$T/x.jpg"
+bad 2 analyze "$F" --plot /nonexistent/x.png
+bad 2 analyze "$F" --rms-interval 0
+bad 2 analyze "$F" --rms-interval 100       # longer than the record
+bad 2 analyze "$F" --frobnicate
+bad 2 analyze "$F" --nfft
+bad 2 predict "$F"
+bad 2 predict "$F" --model bogus
+bad 2 predict "$F" --model passive --zeta -1
+bad 2 predict "$F" --model passive --fn 0
+bad 2 predict "$F" --model feedforward --ff-scale-error 1.5
+bad 2 predict "$F" --model passive --scenario x.cfg
+bad 2 predict "$F" --model passive --psd --oto
+bad 1 predict "$F" --scenario x.cfg         # needs the simulation layer
+"$M" analyze --help | grep -q "usage: mgiso analyze" || fail "analyze --help"
+"$M" predict --help | grep -q "usage: mgiso predict" || fail "predict --help"
+
+[ $fails -eq 0 ] && echo "all analyze/predict checks passed"
+exit $((fails > 0))
