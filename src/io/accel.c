@@ -12,6 +12,7 @@
 #include <strings.h>
 #include <sys/stat.h>
 
+#include "io/text.h"
 #include "mgiso/pad.h"
 #include "mgiso/units.h"
 
@@ -267,9 +268,10 @@ static mgi_status csv_header_line(mgi_accel_reader *r, char *buf, mgi_error *err
         if (!isspace((unsigned char)*p))
             squeezed[n++] = *p;
     squeezed[n] = '\0';
+    char q[64];
     if (strcmp(squeezed, csv_header) != 0)
-        return mgi_error_set(err, MGI_EFORMAT, "%s:%ld: header '%.60s' (accepted: %s)", r->name,
-                             r->line, buf, csv_header);
+        return mgi_error_set(err, MGI_EFORMAT, "%s:%ld: header '%s' (accepted: %s)", r->name,
+                             r->line, mgi_printable(buf, q, sizeof q), csv_header);
     return MGI_OK;
 }
 

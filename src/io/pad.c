@@ -1,6 +1,8 @@
 /* PIMS PAD header parsing with libxml2. */
 #include "mgiso/pad.h"
 
+#include "io/text.h"
+
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
@@ -78,9 +80,10 @@ static mgi_status number_field(xmlNode *root, const char *tag, const char *name,
     if (st)
         return mgi_error_set(err, st, "%s: <%s> missing or empty (accepted: %s)", name, tag,
                              range);
+    char q[48];
     if (!parse_number(buf, out) || !(*out > lo))
         return mgi_error_set(err, MGI_EFORMAT, "%s: <%s> '%s' invalid (accepted: %s)", name,
-                             tag, buf, range);
+                             tag, mgi_printable(buf, q, sizeof q), range);
     return MGI_OK;
 }
 
@@ -94,9 +97,11 @@ static mgi_status number_attr(xmlNode *n, const char *attr, const char *name, do
         return MGI_OK;
     int ok = parse_number((const char *)s, out);
     mgi_status st = MGI_OK;
+    char q[48], tag[48];
     if (!ok)
-        st = mgi_error_set(err, MGI_EFORMAT, "%s: <%s %s='%.40s'> invalid (accepted: a finite number)",
-                           name, (const char *)n->name, attr, (const char *)s);
+        st = mgi_error_set(err, MGI_EFORMAT, "%s: <%s %s='%s'> invalid (accepted: a finite "
+                           "number)", name, mgi_printable((const char *)n->name, tag, sizeof tag),
+                           attr, mgi_printable((const char *)s, q, sizeof q));
     xmlFree(s);
     return st;
 }
@@ -158,9 +163,11 @@ static mgi_status gdata_field(xmlNode *root, const char *name, mgi_pad_header *h
     string_attr(n, "file", h->data_file, sizeof h->data_file);
     char format[128];
     string_attr(n, "format", format, sizeof format);
+    char q[64];
     if (format[0] && strcmp(format, "binary 32 bit IEEE float little endian") != 0)
         return mgi_error_set(err, MGI_EFORMAT, "%s: <GData format='%s'> unsupported (accepted: "
-                             "binary 32 bit IEEE float little endian)", name, format);
+                             "binary 32 bit IEEE float little endian)", name,
+                             mgi_printable(format, q, sizeof q));
     return MGI_OK;
 }
 
@@ -171,9 +178,11 @@ static mgi_status header_fields(xmlNode *root, const char *name, mgi_pad_header 
     if ((st = text_field(root, "SensorID", name, h->sensor_id, sizeof h->sensor_id, err)) ||
         (st = text_field(root, "TimeZero", name, h->time_zero, sizeof h->time_zero, err)))
         return st;
+    char q[48];
     if (!valid_time_zero(h->time_zero))
         return mgi_error_set(err, MGI_EFORMAT, "%s: <TimeZero> '%s' invalid (accepted: "
-                             "YYYY_MM_DD_hh_mm_ss.sss)", name, h->time_zero);
+                             "YYYY_MM_DD_hh_mm_ss.sss)", name,
+                             mgi_printable(h->time_zero, q, sizeof q));
     if ((st = number_field(root, "Gain", name, 0.0, "a number > 0", &h->gain, err)) ||
         (st = number_field(root, "SampleRate", name, 0.0, "a number > 0 Hz",
                            &h->sample_rate_hz, err)) ||
@@ -196,14 +205,24 @@ static mgi_status header_fields(xmlNode *root, const char *name, mgi_pad_header 
     return MGI_OK;
 }
 
+/* libxml2 reports some errors (e.g. bad encodings) on stderr through its
+ * generic handler even with XML_PARSE_NOERROR; ours go in mgi_error. */
+static void quiet(void *ctx, const char *fmt, ...)
+{
+    (void)ctx;
+    (void)fmt;
+}
+
 /* libxml2's own message for the first error, on one line. */
 static mgi_status xml_error(const char *name, mgi_error *err)
 {
     const xmlError *e = xmlGetLastError();
     char msg[200] = "unknown error";
-    if (e && e->message)
+    if (e && e->message) {
         snprintf(msg, sizeof msg, "%s", e->message);
-    msg[strcspn(msg, "\r\n")] = '\0';
+        msg[strcspn(msg, "\r\n")] = '\0';
+        mgi_printable(msg, msg, sizeof msg);
+    }
     return mgi_error_set(err, MGI_EFORMAT, "%s: not well-formed XML (line %d: %s)", name,
                          e ? e->line : 0, msg);
 }
@@ -219,8 +238,10 @@ mgi_status mgi_pad_header_parse(const char *xml, size_t len, const char *name,
         return mgi_error_set(err, MGI_EFORMAT, "%s: %zu bytes is too large for a header "
                              "(accepted: up to %d bytes)", name, len, MAX_HEADER_BYTES);
     xmlResetLastError();
+    xmlSetGenericErrorFunc(NULL, quiet);
     xmlDoc *doc = xmlReadMemory(xml, (int)len, name, NULL,
                                 XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
+    xmlSetGenericErrorFunc(NULL, NULL);
     if (!doc)
         return xml_error(name, err);
     mgi_status st;

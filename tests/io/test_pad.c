@@ -117,6 +117,10 @@ static void test_bad_headers(void **state)
     bad_header("<SensorID>121f03006</SensorID>", "", "SensorID");
     bad_header("09_36_36.324", "09:36:36.324", "TimeZero");
     bad_header("<TimeZero>2014_10_22_09_36_36.324</TimeZero>", "", "TimeZero");
+    /* Found by fuzzing: a value quoted in the message must not break its
+     * one line (bad_header checks for a newline). */
+    bad_header("09_36_36.324", "09\n\t36_36.324", "TimeZero");
+    bad_header("p=\"30.0\"", "p=\"3\n0\"", "SensorCoordinateSystem");
     bad_header("little endian", "big endian", "GData");
     bad_header("<DataCoordinateSystem name=\"SSAnalysis\"", "<DataCoordinateSystem",
                "DataCoordinateSystem");
