@@ -67,16 +67,19 @@ static int parse(int argc, char **argv, options *o)
     static const struct option opts[] = {
         { "oto", no_argument, 0, 'o' },          { "psd", no_argument, 0, 'p' },
         { "rms-interval", required_argument, 0, 'r' },
-        { "spectrogram", no_argument, 0, 's' },  { "nfft", required_argument, 0, 'n' },
-        { "overlap", required_argument, 0, 'v' }, { "units", required_argument, 0, 'u' },
-        { "format", required_argument, 0, 'f' }, { "plot", required_argument, 0, 'P' },
+        { "spectrogram", no_argument, 0, 's' },  MGI_REC_LONG_OPTIONS,
         { "help", no_argument, 0, 'H' },         { 0, 0, 0, 0 }
     };
-    static const char *const formats[] = { "csv", "json", NULL };
-    int c, format = 0;
+    int c;
     optind = 1;
     opterr = 0;
     while ((c = getopt_long(argc, argv, ":", opts, NULL)) != -1) {
+        int shared = mgi_rec_option(cmd, c, optarg, &o->rec, &o->json, &o->plot);
+        if (shared >= 0) {
+            if (!shared)
+                return MGI_EXIT_USAGE;
+            continue;
+        }
         bool ok = true;
         switch (c) {
         case 'o': ok = set_mode(o, MODE_OTO); break;
@@ -87,30 +90,13 @@ static int parse(int argc, char **argv, options *o)
                  mgi_cli_double(cmd, "--rms-interval", optarg, MGI_RANGE_POSITIVE("> 0 s"),
                                 &o->interval_s);
             break;
-        case 'n': ok = mgi_cli_long(cmd, "--nfft", optarg, 2, 1L << 30, &o->rec.nfft); break;
-        case 'v':
-            ok = mgi_cli_double(cmd, "--overlap", optarg,
-                                (mgi_range){ 0.0, 1.0, false, true, "0 <= F < 1" },
-                                &o->rec.overlap);
-            break;
-        case 'u': ok = mgi_rec_units(cmd, optarg, &o->rec.units); break;
-        case 'f': ok = mgi_cli_choice(cmd, "--format", optarg, formats, &format); break;
-        case 'P': ok = mgi_cli_plot_path(cmd, "--plot", optarg); o->plot = optarg; break;
         case 'H': help(); return -1;
         default: return mgi_cli_bad_option(cmd, c, argv);
         }
         if (!ok)
             return MGI_EXIT_USAGE;
     }
-    o->json = format == 1;
-    if (optind >= argc)
-        return mgi_cli_fail(cmd, "no FILE given (accepted: a PAD data file or FILE.csv; see "
-                            "'mgiso analyze --help')");
-    if (optind + 1 < argc)
-        return mgi_cli_fail(cmd, "unexpected argument '%s' (accepted: one FILE)",
-                            argv[optind + 1]);
-    o->rec.path = argv[optind];
-    return MGI_EXIT_OK;
+    return mgi_rec_file_operand(cmd, argc, argv, &o->rec.path);
 }
 
 static int plot_status(mgi_status st, const mgi_error *err)

@@ -86,13 +86,9 @@ static bool model_option(int c, const char *arg, options *o)
 
 static int parse_rest(int argc, char **argv, options *o)
 {
-    if (optind >= argc)
-        return mgi_cli_fail(cmd, "no FILE given (accepted: a PAD data file or FILE.csv; see "
-                            "'mgiso predict --help')");
-    if (optind + 1 < argc)
-        return mgi_cli_fail(cmd, "unexpected argument '%s' (accepted: one FILE)",
-                            argv[optind + 1]);
-    o->rec.path = argv[optind];
+    int rc = mgi_rec_file_operand(cmd, argc, argv, &o->rec.path);
+    if (rc)
+        return rc;
     if (o->have_model == (o->scenario != NULL))
         return mgi_cli_fail(cmd, "give exactly one of --model and --scenario (see 'mgiso "
                             "predict --help')");
@@ -111,30 +107,24 @@ static int parse(int argc, char **argv, options *o)
         { "ff-scale-error", required_argument, 0, 'e' },
         { "ff-highpass-hz", required_argument, 0, 'h' },
         { "scenario", required_argument, 0, 's' }, { "oto", no_argument, 0, 'o' },
-        { "psd", no_argument, 0, 'p' },            { "nfft", required_argument, 0, 'n' },
-        { "overlap", required_argument, 0, 'v' }, { "units", required_argument, 0, 'u' },
-        { "format", required_argument, 0, 'f' }, { "plot", required_argument, 0, 'P' },
+        { "psd", no_argument, 0, 'p' },            MGI_REC_LONG_OPTIONS,
         { "help", no_argument, 0, 'H' },          { 0, 0, 0, 0 }
     };
-    static const char *const formats[] = { "csv", "json", NULL };
-    int c, format = 0, n_modes = 0;
+    int c, n_modes = 0;
     optind = 1;
     opterr = 0;
     while ((c = getopt_long(argc, argv, ":", opts, NULL)) != -1) {
+        int shared = mgi_rec_option(cmd, c, optarg, &o->rec, &o->json, &o->plot);
+        if (shared >= 0) {
+            if (!shared)
+                return MGI_EXIT_USAGE;
+            continue;
+        }
         bool ok = true;
         switch (c) {
         case 's': o->scenario = optarg; break;
         case 'o': n_modes++; o->psd = false; break;
         case 'p': n_modes++; o->psd = true; break;
-        case 'n': ok = mgi_cli_long(cmd, "--nfft", optarg, 2, 1L << 30, &o->rec.nfft); break;
-        case 'v':
-            ok = mgi_cli_double(cmd, "--overlap", optarg,
-                                (mgi_range){ 0.0, 1.0, false, true, "0 <= F < 1" },
-                                &o->rec.overlap);
-            break;
-        case 'u': ok = mgi_rec_units(cmd, optarg, &o->rec.units); break;
-        case 'f': ok = mgi_cli_choice(cmd, "--format", optarg, formats, &format); break;
-        case 'P': ok = mgi_cli_plot_path(cmd, "--plot", optarg); o->plot = optarg; break;
         case 'H': help(); return -1;
         case '?': case ':': return mgi_cli_bad_option(cmd, c, argv);
         default: ok = model_option(c, optarg, o); break;
@@ -144,7 +134,6 @@ static int parse(int argc, char **argv, options *o)
     }
     if (n_modes > 1)
         return mgi_cli_fail(cmd, "--oto and --psd exclude each other (accepted: one of them)");
-    o->json = format == 1;
     return parse_rest(argc, argv, o);
 }
 

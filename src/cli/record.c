@@ -1,6 +1,7 @@
 /* Record analysis shared by `mgiso analyze` and `mgiso predict`. */
 #include "cli/record.h"
 
+#include <getopt.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,7 +21,7 @@ int mgi_rec_exit(const char *cmd, mgi_status st, const mgi_error *err)
     return mgi_cli_runtime(cmd, "%s", err->msg);
 }
 
-bool mgi_rec_units(const char *cmd, const char *text, mgi_accel_units *out)
+static bool units_option(const char *cmd, const char *text, mgi_accel_units *out)
 {
     static const char *const names[] = { "g", "m/s2", "ug", NULL };
     int i;
@@ -28,6 +29,38 @@ bool mgi_rec_units(const char *cmd, const char *text, mgi_accel_units *out)
         return false;
     *out = (mgi_accel_units)i;
     return true;
+}
+
+int mgi_rec_file_operand(const char *cmd, int argc, char **argv, const char **path)
+{
+    if (optind >= argc)
+        return mgi_cli_fail(cmd, "no FILE given (accepted: a PAD data file or FILE.csv; see "
+                            "'mgiso %s --help')", cmd);
+    if (optind + 1 < argc)
+        return mgi_cli_fail(cmd, "unexpected argument '%s' (accepted: one FILE)",
+                            argv[optind + 1]);
+    *path = argv[optind];
+    return MGI_EXIT_OK;
+}
+
+int mgi_rec_option(const char *cmd, int c, const char *arg, mgi_rec_opts *rec, bool *json,
+                   const char **plot)
+{
+    static const char *const formats[] = { "csv", "json", NULL };
+    static const mgi_range fraction = { 0.0, 1.0, false, true, "0 <= F < 1" };
+    int format;
+    switch (c) {
+    case 'n': return mgi_cli_long(cmd, "--nfft", arg, 2, 1L << 30, &rec->nfft);
+    case 'v': return mgi_cli_double(cmd, "--overlap", arg, fraction, &rec->overlap);
+    case 'u': return units_option(cmd, arg, &rec->units);
+    case 'P': *plot = arg; return mgi_cli_plot_path(cmd, "--plot", arg);
+    case 'f':
+        if (!mgi_cli_choice(cmd, "--format", arg, formats, &format))
+            return 0;
+        *json = format == 1;
+        return 1;
+    default: return -1;
+    }
 }
 
 int mgi_rec_open(const char *cmd, const mgi_rec_opts *o, mgi_accel_reader **r)

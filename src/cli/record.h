@@ -94,7 +94,18 @@ typedef struct {
 void mgi_rec_write_table(FILE *f, bool json, const mgi_rec_meta *meta, const mgi_rec_col *cols,
                          size_t n_cols, const double *data, size_t n_rows);
 
-/* Parses --units. */
-bool mgi_rec_units(const char *cmd, const char *text, mgi_accel_units *out);
+/* The options analyze and predict share, for their getopt_long tables. */
+#define MGI_REC_LONG_OPTIONS                                                                  \
+    { "nfft", required_argument, 0, 'n' }, { "overlap", required_argument, 0, 'v' },         \
+    { "units", required_argument, 0, 'u' }, { "format", required_argument, 0, 'f' },         \
+    { "plot", required_argument, 0, 'P' }
+
+/* The one FILE operand left after getopt_long (argv[optind]). */
+int mgi_rec_file_operand(const char *cmd, int argc, char **argv, const char **path);
+
+/* Handles one of MGI_REC_LONG_OPTIONS: returns 1 when parsed, 0 when the
+ * value is bad (one line printed), -1 when c is not one of them. */
+int mgi_rec_option(const char *cmd, int c, const char *arg, mgi_rec_opts *rec, bool *json,
+                   const char **plot);
 
 #endif
