@@ -25,25 +25,37 @@ typedef struct {
     mgi_model_params params;
     const char *scenario;
     const char *plot;
+    int axis; /* 0 x, 1 y, 2 z, 3 the vector sum */
+    double rate_hz; /* --scenario: the controller rate */
 } options;
+
+static const char *const axis_names[] = { "x", "y", "z", "sum", NULL };
+static const char *const base_labels[] = { "base (measured, x)", "base (measured, y)",
+                                           "base (measured, z)",
+                                           "base (measured, vector sum)" };
 
 static void help(void)
 {
     puts("usage: mgiso predict FILE (--model M [--fn HZ] [--zeta Z] [--zeta-passive Z]\n"
          "                      [--beta B] [--mass KG] [--ff-scale-error E]\n"
          "                      [--ff-highpass-hz HZ] | --scenario FILE.cfg)\n"
-         "                      [--oto | --psd] [--nfft N] [--overlap F] [--units U]\n"
+         "                      [--oto | --psd] [--axis x|y|z|sum] [--nfft N]\n"
+         "                      [--overlap F] [--units U]\n"
          "                      [--format csv|json] [--plot FILE.png|FILE.svg]\n\n"
          "The predicted payload environment on the record FILE (PAD or CSV, as in\n"
-         "'mgiso analyze'). With --model, the payload PSD is the record's vector-sum\n"
-         "Welch PSD times |T(j 2 pi f)|^2, T the model's transmissibility (the models\n"
-         "and their options are those of 'mgiso response'; defaults fn 1 Hz, zeta 0.1,\n"
-         "zeta-passive 0.05, beta 0, mass 1 kg).\n\n"
+         "'mgiso analyze'). With --model, the payload PSD is the record's Welch PSD\n"
+         "times |T(j 2 pi f)|^2, T the model's transmissibility (the models and their\n"
+         "options are those of 'mgiso response'; defaults fn 1 Hz, zeta 0.1,\n"
+         "zeta-passive 0.05, beta 0, mass 1 kg). With --scenario, each axis of the\n"
+         "record drives the base of the 1-DOF scenario for the record's span (its own\n"
+         "base sources are replaced) and the simulated base and payload accelerations\n"
+         "after its settle time are analysed at the controller rate.\n"
+         "--axis picks one axis, or (default) the vector sum of the three.\n\n"
          "  --oto   (default) one-third-octave band RMS, base and payload, against the\n"
          "          ISS requirement: band_lower_hz,band_center_hz,band_upper_hz,\n"
          "          base_rms_g,payload_rms_g,requirement_g,ok (ok: payload within limit)\n"
-         "  --psd   freq_hz,base_psd_g2hz,transmissibility,payload_psd_g2hz\n\n"
-         "--scenario (the record driving a simulated base) needs the simulation layer.\n\n"
+         "  --psd   freq_hz,base_psd_g2hz,transmissibility,payload_psd_g2hz\n"
+         "          (--scenario: transmissibility = sqrt(payload/base PSD))\n\n"
          "example: mgiso predict data/sams/2014_10_22_09_36_36.324-2014_10_22_09_37_35.317"
          ".121f03006 --model inertial-velocity --fn 0.1 --zeta 0.7 --plot predict.png");
 }
@@ -108,6 +120,7 @@ static int parse(int argc, char **argv, options *o)
         { "ff-highpass-hz", required_argument, 0, 'h' },
         { "scenario", required_argument, 0, 's' }, { "oto", no_argument, 0, 'o' },
         { "psd", no_argument, 0, 'p' },            MGI_REC_LONG_OPTIONS,
+        { "axis", required_argument, 0, 'a' },
         { "help", no_argument, 0, 'H' },          { 0, 0, 0, 0 }
     };
     int c, n_modes = 0;
@@ -123,6 +136,7 @@ static int parse(int argc, char **argv, options *o)
         bool ok = true;
         switch (c) {
         case 's': o->scenario = optarg; break;
+        case 'a': ok = mgi_cli_choice(cmd, "--axis", optarg, axis_names, &o->axis); break;
         case 'o': n_modes++; o->psd = false; break;
         case 'p': n_modes++; o->psd = true; break;
         case 'H': help(); return -1;
@@ -141,6 +155,12 @@ static void json_model(mgi_json *j, const void *ctx)
 {
     const options *o = ctx;
     const mgi_model_params *p = &o->params;
+    mgi_json_kv_string(j, "axis", axis_names[o->axis]);
+    if (o->scenario) {
+        mgi_json_kv_string(j, "scenario", o->scenario);
+        mgi_json_kv_number(j, "controller_rate_hz", o->rate_hz);
+        return;
+    }
     mgi_json_key(j, "model");
     mgi_json_begin_object(j);
     mgi_json_kv_string(j, "name", mgi_model_name(o->model));
@@ -171,7 +191,7 @@ static int transmissibility(const options *o, const mgi_rec_psd *p, double *mag)
     return MGI_EXIT_OK;
 }
 
-static int plot_psd(const char *path, const double *rows, size_t n)
+static int plot_psd(const char *path, const char *base_label, const double *rows, size_t n)
 {
     double *buf = malloc(3 * n * sizeof *buf);
     if (!buf)
@@ -181,7 +201,7 @@ static int plot_psd(const char *path, const double *rows, size_t n)
         buf[n + k - 1] = rows[4 * k + 1];
         buf[2 * n + k - 1] = rows[4 * k + 3];
     }
-    const mgi_plot_series s[2] = { { buf, buf + n, n - 1, "base (measured, vector sum)", 0 },
+    const mgi_plot_series s[2] = { { buf, buf + n, n - 1, base_label, 0 },
                                    { buf, buf + 2 * n, n - 1, "payload (predicted)", 0 } };
     mgi_plot_axes ax = { .title = "Predicted isolated PSD", .xlabel = "frequency (Hz)",
                          .ylabel = "PSD (g^2/Hz)", .logx = true, .logy = true };
@@ -193,8 +213,8 @@ static int plot_psd(const char *path, const double *rows, size_t n)
     return st ? mgi_cli_runtime(cmd, "--plot: %s", err.msg) : MGI_EXIT_OK;
 }
 
-static int write_psd(const options *o, const mgi_rec_psd *p, const double *payload,
-                     const double *mag)
+static int write_psd(const options *o, const mgi_rec_psd *p, const double *base,
+                     const double *payload, const double *mag)
 {
     static const mgi_rec_col cols[] = { { "freq_hz", false },
                                         { "base_psd_g2hz", false },
@@ -206,11 +226,12 @@ static int write_psd(const options *o, const mgi_rec_psd *p, const double *paylo
     for (size_t k = 0; k < p->n_freq; k++) {
         double *r = rows + 4 * k;
         r[0] = (double)k * p->df_hz;
-        r[1] = p->psd_g2hz[3][k];
+        r[1] = base[k];
         r[2] = mag[k];
         r[3] = payload[k];
     }
-    int rc = o->plot && p->n_freq > 1 ? plot_psd(o->plot, rows, p->n_freq) : MGI_EXIT_OK;
+    int rc = o->plot && p->n_freq > 1 ? plot_psd(o->plot, base_labels[o->axis], rows, p->n_freq)
+                                      : MGI_EXIT_OK;
     if (!rc) {
         const mgi_rec_meta meta = { cmd, o->rec.path, &p->info, p, json_model, o };
         mgi_rec_write_table(stdout, o->json, &meta, cols, 4, rows, p->n_freq);
@@ -219,7 +240,8 @@ static int write_psd(const options *o, const mgi_rec_psd *p, const double *paylo
     return rc;
 }
 
-static int write_oto(const options *o, const mgi_rec_psd *p, const double *payload)
+static int write_oto(const options *o, const mgi_rec_psd *p, const double *base,
+                     const double *payload)
 {
     static const mgi_rec_col cols[] = {
         { "band_lower_hz", false }, { "band_center_hz", false }, { "band_upper_hz", false },
@@ -227,14 +249,13 @@ static int write_oto(const options *o, const mgi_rec_psd *p, const double *paylo
         { "ok", true }
     };
     static const size_t value_col[2] = { 3, 4 };
-    static const char *const labels[2] = { "base (measured, vector sum)",
-                                           "payload (predicted)" };
+    const char *const labels[2] = { base_labels[o->axis], "payload (predicted)" };
     const mgi_oto_band *req;
     const size_t nb = mgi_oto_iss_requirement(&req);
     double *rows = malloc(nb * 7 * sizeof *rows);
     if (!rows)
         return mgi_cli_runtime(cmd, "out of memory");
-    const double *psd[2] = { p->psd_g2hz[3], payload };
+    const double *psd[2] = { base, payload };
     const size_t n = mgi_rec_oto(psd, 2, p->n_freq, p->df_hz, rows);
     int rc = MGI_EXIT_OK;
     if (o->plot && n > 0)
@@ -261,9 +282,10 @@ static int run_model(const options *o)
     }
     if ((rc = transmissibility(o, &p, mag)))
         goto out;
+    const double *base = p.psd_g2hz[o->axis];
     for (size_t k = 0; k < p.n_freq; k++)
-        payload[k] = p.psd_g2hz[3][k] * mag[k] * mag[k];
-    rc = o->psd ? write_psd(o, &p, payload, mag) : write_oto(o, &p, payload);
+        payload[k] = base[k] * mag[k] * mag[k];
+    rc = o->psd ? write_psd(o, &p, base, payload, mag) : write_oto(o, &p, base, payload);
 out:
     free(mag);
     free(payload);
@@ -271,16 +293,20 @@ out:
     return rc;
 }
 
+/* The time-domain prediction needs the simulation layer (not in this build). */
+static int run_scenario(options *o)
+{
+    return mgi_cli_runtime(cmd, "--scenario %s: time-domain prediction needs the simulation "
+                           "layer, which this build does not have yet (use --model)",
+                           o->scenario);
+}
+
 int mgi_cmd_predict(int argc, char **argv)
 {
-    options o = { .rec = { .units = MGI_UNITS_UNSET, .overlap = 0.5 } };
+    options o = { .rec = { .units = MGI_UNITS_UNSET, .overlap = 0.5 }, .axis = 3 };
     mgi_model_params_default(&o.params);
     int rc = parse(argc, argv, &o);
     if (rc)
         return rc < 0 ? MGI_EXIT_OK : rc;
-    if (o.scenario)
-        return mgi_cli_runtime(cmd, "--scenario %s: time-domain prediction needs the "
-                               "simulation layer, which this build does not have yet (use "
-                               "--model)", o.scenario);
-    return run_model(&o);
+    return o.scenario ? run_scenario(&o) : run_model(&o);
 }

@@ -114,6 +114,9 @@ paste -d, "$T/oto.csv" "$T/po.csv" | awk -F, 'NR > 1 {
     ok = ($14 <= $15) ? "true" : "false"; if ($16 != ok) { print "ok", NR; bad = 1 }
     if ($2 > 0.3 && $14 >= $13) { print "not isolated", NR; bad = 1 }
 } END { exit bad }' || fail "predict oto values"
+# --axis y: the base is analyze's rms_y_g.
+"$M" predict "$F" --model passive --axis y | paste -d, "$T/oto.csv" - | awk -F, 'NR > 1 {
+    if ($5 != $13) { print "axis y", NR; bad = 1 } } END { exit bad }' || fail "predict --axis y"
 "$M" predict "$F" --model passive --fn 1 --zeta 0.05 --format json \
     | python3 -c 'import json,sys; d = json.load(sys.stdin); assert d["record"]["model"]["name"] == "passive"' \
     || fail "predict json"
@@ -191,6 +194,7 @@ bad 2 predict "$F" --model passive --fn 0
 bad 2 predict "$F" --model feedforward --ff-scale-error 1.5
 bad 2 predict "$F" --model passive --scenario x.cfg
 bad 2 predict "$F" --model passive --psd --oto
+bad 2 predict "$F" --model passive --axis w
 bad 1 predict "$F" --scenario x.cfg         # needs the simulation layer
 "$M" analyze --help | grep -q "usage: mgiso analyze" || fail "analyze --help"
 "$M" predict --help | grep -q "usage: mgiso predict" || fail "predict --help"
