@@ -110,6 +110,20 @@ static void store(mgi_accel_reader *r, size_t i, const double v[4])
         r->blk.a_m_s2[k][i] = v[k + 1] * r->to_m_s2;
 }
 
+/* The steps are checked one by one within half a sample; the whole span
+ * catches a SampleRate that is off by less than that on every step. */
+static mgi_status check_span(const mgi_accel_reader *r, mgi_error *err)
+{
+    const size_t n = r->info.n_samples;
+    const double fs = r->info.sample_rate_hz, span = r->t_prev - r->info.t0_s;
+    const double want = (double)(n - 1) / fs;
+    if (n < 2 || fabs(span - want) <= 0.005 * want + 0.5 / fs + 2.0 * f32_ulp(r->t_prev))
+        return MGI_OK;
+    return mgi_error_set(err, MGI_EFORMAT, "%s: %zu records span %.9g s, i.e. %.6g Hz "
+                         "(accepted: SampleRate %.6g Hz within 0.5%%)", r->name, n, span,
+                         (double)(n - 1) / span, fs);
+}
+
 /* --- PAD ----------------------------------------------------------------- */
 
 static double le_float(const unsigned char *p)
@@ -191,7 +205,7 @@ static mgi_status pad_next(mgi_accel_reader *r, mgi_error *err)
     }
     r->blk.n = want;
     r->index += want;
-    return MGI_OK;
+    return r->index == r->info.n_samples ? check_span(r, err) : MGI_OK;
 }
 
 /* --- CSV ----------------------------------------------------------------- */

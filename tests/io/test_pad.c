@@ -308,6 +308,16 @@ static void test_bad_pad_files(void **state)
     expect_bad(p, MGI_EFORMAT, "does not increase");
     write_pad("gap", 100, 50, 0, 0.6f, p, sizeof p);
     expect_bad(p, MGI_EFORMAT, "time step");
+    /* Every step 8 ms under a 100 Hz header: each within half a sample, the
+     * span (125 Hz) not. */
+    float *fast = calloc(4 * 500, sizeof *fast);
+    for (int i = 0; i < 500; i++)
+        fast[4 * i] = 0.008f * (float)i;
+    char fh[1100];
+    write_file("fast.header", good_header, strlen(good_header), fh, sizeof fh);
+    write_file("fast", fast, 16 * 500, p, sizeof p);
+    free(fast);
+    expect_bad(p, MGI_EFORMAT, "i.e. 125 Hz");
 
     /* Truncated: one byte short of 10 records. */
     float v[40] = { 0 };
