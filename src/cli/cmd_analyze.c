@@ -31,7 +31,8 @@ static void help(void)
 {
     puts("usage: mgiso analyze FILE [--oto | --psd | --rms-interval S | --spectrogram]\n"
          "                      [--nfft N] [--overlap F] [--units g|m/s2|ug]\n"
-         "                      [--format csv|json] [--plot FILE.png|FILE.svg]\n\n"
+         "                      [--format csv|json] [--plot FILE.png|FILE.svg]\n"
+         "                      [--requirement BANDS.csv]\n\n"
          "FILE is a PIMS PAD data file (float32 t,x,y,z in g, with FILE.header beside it)\n"
          "or a CSV file FILE.csv with the header t_s,ax,ay,az (then --units is required).\n\n"
          "  --oto            one-third-octave band RMS of each axis and of the vector sum,\n"
@@ -42,7 +43,10 @@ static void help(void)
          "  --spectrogram    the PSD of each segment against time\n"
          "  --nfft N         Welch segment length (default: the power of two nearest\n"
          "                   16 s of data, at most the record length)\n"
-         "  --overlap F      segment overlap, fraction of N in [0, 1) (default 0.5)\n\n"
+         "  --overlap F      segment overlap, fraction of N in [0, 1) (default 0.5)\n"
+         "  --requirement F  band table for --oto (CSV as data/iss-requirement-oto.csv:\n"
+         "                   band_lower_hz,band_center_hz,band_upper_hz,requirement_rms_g;\n"
+         "                   default: the ISS vibratory requirement, built in)\n\n"
          "Welch: periodic Hann window, mean removed per segment, one-sided density, as\n"
          "scipy.signal.welch(x, fs, 'hann', N, floor(N F), detrend='constant').\n"
          "Band RMS = sqrt(sum of PSD(f) df over lower <= f < upper); empty bands are\n"
@@ -159,31 +163,32 @@ static int run_oto(const options *o)
         { "rms_x_g", false },       { "rms_y_g", false },        { "rms_z_g", false },
         { "rms_sum_g", false },     { "requirement_g", false },  { "ok", true }
     };
-    const mgi_oto_band *req;
-    const size_t nb = mgi_oto_iss_requirement(&req);
-    mgi_rec_psd p;
-    int rc = mgi_rec_psd_run(cmd, &o->rec, NULL, NULL, &p);
-    if (rc)
-        return rc;
-    double *rows = malloc(nb * 9 * sizeof *rows);
-    if (!rows) {
-        mgi_rec_psd_free(&p);
-        return mgi_cli_runtime(cmd, "out of memory");
+    static const size_t value_col[1] = { 6 };
+    static const char *const label[1] = { "measured (vector sum)" };
+    mgi_rec_requirement req;
+    mgi_rec_psd p = { 0 };
+    double *rows = NULL;
+    int rc = mgi_rec_requirement_load(cmd, &o->rec, &req);
+    if (rc || (rc = mgi_rec_psd_run(cmd, &o->rec, NULL, NULL, &p)))
+        goto out;
+    if (!(rows = malloc(req.n * 9 * sizeof *rows))) {
+        rc = mgi_cli_runtime(cmd, "out of memory");
+        goto out;
     }
     const double *psd[MGI_REC_CH] = { p.psd_g2hz[0], p.psd_g2hz[1], p.psd_g2hz[2],
                                       p.psd_g2hz[3] };
-    const size_t n = mgi_rec_oto(psd, MGI_REC_CH, p.n_freq, p.df_hz, rows);
-    static const size_t value_col[1] = { 6 };
-    static const char *const label[1] = { "measured (vector sum)" };
+    const size_t n = mgi_rec_oto(&req, psd, MGI_REC_CH, p.n_freq, p.df_hz, rows);
     if (o->plot && n > 0)
-        rc = mgi_rec_plot_oto(cmd, o->plot, "One-third-octave band RMS", rows, n, 9, value_col,
-                              label, 1);
+        rc = mgi_rec_plot_oto(cmd, o->plot, "One-third-octave band RMS", &req, rows, n, 9,
+                              value_col, label, 1);
     if (!rc) {
         const mgi_rec_meta meta = { cmd, o->rec.path, &p.info, &p, NULL, NULL };
         mgi_rec_write_table(stdout, o->json, &meta, cols, 9, rows, n);
     }
+out:
     free(rows);
     mgi_rec_psd_free(&p);
+    mgi_rec_requirement_free(&req);
     return rc;
 }
 
@@ -400,6 +405,8 @@ int mgi_cmd_analyze(int argc, char **argv)
     int rc = parse(argc, argv, &o);
     if (rc)
         return rc < 0 ? MGI_EXIT_OK : rc;
+    if (o.rec.requirement && o.mode != MODE_OTO)
+        return mgi_cli_fail(cmd, "--requirement applies to --oto only");
     switch (o.mode) {
     case MODE_PSD: return run_psd(&o);
     case MODE_RMS: return run_rms(&o);

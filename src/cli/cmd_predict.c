@@ -41,7 +41,8 @@ static void help(void)
          "                      [--ff-highpass-hz HZ] | --scenario FILE.cfg)\n"
          "                      [--oto | --psd] [--axis x|y|z|sum] [--nfft N]\n"
          "                      [--overlap F] [--units U]\n"
-         "                      [--format csv|json] [--plot FILE.png|FILE.svg]\n\n"
+         "                      [--format csv|json] [--plot FILE.png|FILE.svg]\n"
+         "                      [--requirement BANDS.csv]\n\n"
          "The predicted payload environment on the record FILE (PAD or CSV, as in\n"
          "'mgiso analyze'). With --model, the payload PSD is the record's Welch PSD\n"
          "times |T(j 2 pi f)|^2, T the model's transmissibility (the models and their\n"
@@ -148,6 +149,8 @@ static int parse(int argc, char **argv, options *o)
     }
     if (n_modes > 1)
         return mgi_cli_fail(cmd, "--oto and --psd exclude each other (accepted: one of them)");
+    if (o->psd && o->rec.requirement)
+        return mgi_cli_fail(cmd, "--requirement applies to --oto only");
     return parse_rest(argc, argv, o);
 }
 
@@ -250,22 +253,26 @@ static int write_oto(const options *o, const mgi_rec_psd *p, const double *base,
     };
     static const size_t value_col[2] = { 3, 4 };
     const char *const labels[2] = { base_labels[o->axis], "payload (predicted)" };
-    const mgi_oto_band *req;
-    const size_t nb = mgi_oto_iss_requirement(&req);
-    double *rows = malloc(nb * 7 * sizeof *rows);
-    if (!rows)
+    mgi_rec_requirement req;
+    int rc = mgi_rec_requirement_load(cmd, &o->rec, &req);
+    if (rc)
+        return rc;
+    double *rows = malloc(req.n * 7 * sizeof *rows);
+    if (!rows) {
+        mgi_rec_requirement_free(&req);
         return mgi_cli_runtime(cmd, "out of memory");
+    }
     const double *psd[2] = { base, payload };
-    const size_t n = mgi_rec_oto(psd, 2, p->n_freq, p->df_hz, rows);
-    int rc = MGI_EXIT_OK;
+    const size_t n = mgi_rec_oto(&req, psd, 2, p->n_freq, p->df_hz, rows);
     if (o->plot && n > 0)
         rc = mgi_rec_plot_oto(cmd, o->plot, "Predicted isolated environment, one-third-octave "
-                              "bands", rows, n, 7, value_col, labels, 2);
+                              "bands", &req, rows, n, 7, value_col, labels, 2);
     if (!rc) {
         const mgi_rec_meta meta = { cmd, o->rec.path, &p->info, p, json_model, o };
         mgi_rec_write_table(stdout, o->json, &meta, cols, 7, rows, n);
     }
     free(rows);
+    mgi_rec_requirement_free(&req);
     return rc;
 }
 

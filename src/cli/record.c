@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cli/cli.h"
+#include "mgiso/csv_table.h"
 #include "mgiso/json.h"
 #include "mgiso/oto.h"
 #include "mgiso/plot_data.h"
@@ -54,6 +55,7 @@ int mgi_rec_option(const char *cmd, int c, const char *arg, mgi_rec_opts *rec, b
     case 'v': return mgi_cli_double(cmd, "--overlap", arg, fraction, &rec->overlap);
     case 'u': return units_option(cmd, arg, &rec->units);
     case 'P': *plot = arg; return mgi_cli_plot_path(cmd, "--plot", arg);
+    case 'R': rec->requirement = arg; return 1;
     case 'f':
         if (!mgi_cli_choice(cmd, "--format", arg, formats, &format))
             return 0;
@@ -170,11 +172,54 @@ out:
     return rc;
 }
 
-size_t mgi_rec_oto(const double *const *psd_g2hz, size_t n_psd, size_t n_freq, double df_hz,
-                   double *rows)
+static const char req_header[] =
+    "band_lower_hz,band_center_hz,band_upper_hz,requirement_rms_g";
+#define REQ_MAX_BANDS 256
+
+int mgi_rec_requirement_load(const char *cmd, const mgi_rec_opts *o, mgi_rec_requirement *r)
 {
-    const mgi_oto_band *bands;
-    const size_t nb = mgi_oto_iss_requirement(&bands), nc = n_psd + 5;
+    double *rows;
+    size_t n;
+    mgi_error err;
+    memset(r, 0, sizeof *r);
+    if (!o->requirement) {
+        r->n = mgi_oto_iss_requirement(&r->bands);
+        r->label = "ISS vibratory requirement";
+        return MGI_EXIT_OK;
+    }
+    mgi_status st = mgi_csv_table_read(o->requirement, req_header, 4, REQ_MAX_BANDS, &rows, &n,
+                                       &err);
+    if (st)
+        return mgi_rec_exit(cmd, st, &err);
+    if (!(r->owned = malloc(n * sizeof *r->owned))) {
+        free(rows);
+        return mgi_cli_runtime(cmd, "out of memory");
+    }
+    for (size_t i = 0; i < n; i++)
+        r->owned[i] = (mgi_oto_band){ rows[4 * i], rows[4 * i + 1], rows[4 * i + 2],
+                                      rows[4 * i + 3] * MGI_G0_M_S2 };
+    free(rows);
+    r->bands = r->owned;
+    r->n = n;
+    r->label = "requirement";
+    if ((st = mgi_oto_validate(r->bands, n, &err))) {
+        mgi_rec_requirement_free(r);
+        return mgi_cli_fail(cmd, "--requirement %s: %s", o->requirement, err.msg);
+    }
+    return MGI_EXIT_OK;
+}
+
+void mgi_rec_requirement_free(mgi_rec_requirement *r)
+{
+    free(r->owned);
+    memset(r, 0, sizeof *r);
+}
+
+size_t mgi_rec_oto(const mgi_rec_requirement *req, const double *const *psd_g2hz, size_t n_psd,
+                   size_t n_freq, double df_hz, double *rows)
+{
+    const mgi_oto_band *bands = req->bands;
+    const size_t nb = req->n, nc = n_psd + 5;
     size_t n_rows = 0;
     for (size_t b = 0; b < nb; b++) {
         double *row = rows + n_rows * nc, rms = 0.0;
@@ -194,12 +239,13 @@ size_t mgi_rec_oto(const double *const *psd_g2hz, size_t n_psd, size_t n_freq, d
     return n_rows;
 }
 
-int mgi_rec_plot_oto(const char *cmd, const char *path, const char *title, const double *rows,
-                     size_t n_rows, size_t n_cols, const size_t *value_col,
-                     const char *const *labels, size_t n_series)
+int mgi_rec_plot_oto(const char *cmd, const char *path, const char *title,
+                     const mgi_rec_requirement *rq, const double *rows, size_t n_rows,
+                     size_t n_cols, const size_t *value_col, const char *const *labels,
+                     size_t n_series)
 {
-    const mgi_oto_band *req;
-    const size_t nr = mgi_oto_iss_requirement(&req), n = n_rows;
+    const mgi_oto_band *req = rq->bands;
+    const size_t nr = rq->n, n = n_rows;
     mgi_plot_bands bars[4];
     if (n_series > 4)
         n_series = 4;
@@ -223,7 +269,7 @@ int mgi_rec_plot_oto(const char *cmd, const char *path, const char *title, const
         rhi[i] = req[i].upper_hz;
         rv[i] = req[i].limit_m_s2 / MGI_G0_M_S2;
     }
-    const mgi_plot_bands lim = { rlo, rhi, rv, nr, "ISS vibratory requirement" };
+    const mgi_plot_bands lim = { rlo, rhi, rv, nr, rq->label };
     mgi_error err;
     mgi_status st = mgi_plot_oto(path, title, "RMS acceleration (g)", bars, n_series, &lim, &err);
     free(buf);

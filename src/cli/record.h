@@ -14,6 +14,7 @@
 
 #include "mgiso/accel.h"
 #include "mgiso/json.h"
+#include "mgiso/oto.h"
 #include "mgiso/status.h"
 #include "mgiso/welch.h"
 
@@ -25,7 +26,21 @@ typedef struct {
     mgi_accel_units units;
     long nfft;      /* 0: the default of mgi_welch_default_nfft */
     double overlap; /* fraction of nfft, [0, 1) */
+    const char *requirement; /* band table CSV; NULL: the built-in ISS table */
 } mgi_rec_opts;
+
+/* The bands and limits OTO tables are judged against. */
+typedef struct {
+    const mgi_oto_band *bands;
+    size_t n;
+    mgi_oto_band *owned; /* read from a file */
+    const char *label;   /* for plots */
+} mgi_rec_requirement;
+
+/* The built-in ISS requirement, or o->requirement read and checked (its
+ * header as data/iss-requirement-oto.csv's). */
+int mgi_rec_requirement_load(const char *cmd, const mgi_rec_opts *o, mgi_rec_requirement *r);
+void mgi_rec_requirement_free(mgi_rec_requirement *r);
 
 typedef struct {
     mgi_accel_info info;
@@ -53,19 +68,21 @@ int mgi_rec_psd_run(const char *cmd, const mgi_rec_opts *o, mgi_welch_segment_fn
                     void *ctx, mgi_rec_psd *out);
 void mgi_rec_psd_free(mgi_rec_psd *p);
 
-/* One-third-octave rows of the ISS requirement's bands that hold a bin:
+/* One-third-octave rows of the requirement's bands that hold a bin:
  * lower, centre, upper (Hz), then RMS (g) of each of n_psd densities on
  * the same grid, then the limit (g) and ok (the last density within the
- * limit). rows must hold 46 x (n_psd + 5) values; returns the row count. */
-size_t mgi_rec_oto(const double *const *psd_g2hz, size_t n_psd, size_t n_freq, double df_hz,
-                   double *rows);
+ * limit). rows must hold req->n x (n_psd + 5) values; returns the row
+ * count. */
+size_t mgi_rec_oto(const mgi_rec_requirement *req, const double *const *psd_g2hz, size_t n_psd,
+                   size_t n_freq, double df_hz, double *rows);
 
 /* Plots OTO rows (as from mgi_rec_oto: columns 0 and 2 the band edges) as
- * bars, series s taken from column value_col[s], against the ISS
+ * bars, series s taken from column value_col[s], against the
  * requirement's step line. */
-int mgi_rec_plot_oto(const char *cmd, const char *path, const char *title, const double *rows,
-                     size_t n_rows, size_t n_cols, const size_t *value_col,
-                     const char *const *labels, size_t n_series);
+int mgi_rec_plot_oto(const char *cmd, const char *path, const char *title,
+                     const mgi_rec_requirement *req, const double *rows, size_t n_rows,
+                     size_t n_cols, const size_t *value_col, const char *const *labels,
+                     size_t n_series);
 
 /* Log y limits for PSD plots: the top decade of the values and 10 decades
  * below it (a record's quiet bands would otherwise squeeze the labels). */
@@ -98,7 +115,7 @@ void mgi_rec_write_table(FILE *f, bool json, const mgi_rec_meta *meta, const mgi
 #define MGI_REC_LONG_OPTIONS                                                                  \
     { "nfft", required_argument, 0, 'n' }, { "overlap", required_argument, 0, 'v' },         \
     { "units", required_argument, 0, 'u' }, { "format", required_argument, 0, 'f' },         \
-    { "plot", required_argument, 0, 'P' }
+    { "plot", required_argument, 0, 'P' }, { "requirement", required_argument, 0, 'R' }
 
 /* The one FILE operand left after getopt_long (argv[optind]). */
 int mgi_rec_file_operand(const char *cmd, int argc, char **argv, const char **path);

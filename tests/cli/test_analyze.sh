@@ -75,6 +75,34 @@ assert r["sensor_id"] == "121f03006" and r["coordinate_system"] == "SSAnalysis"
 assert isinstance(d["rows"][0]["ok"], bool)' || fail "json content"
 fi
 
+# --- --requirement: the data file equals the built-in table; a custom table
+# of two bands gives sqrt(sum of PSD bins x df) summed here with awk.
+"$M" analyze "$F" --requirement "$S/data/iss-requirement-oto.csv" | cmp -s - "$T/oto.csv" \
+    || fail "--requirement data file differs from the built-in table"
+printf '# two bands\nband_lower_hz,band_center_hz,band_upper_hz,requirement_rms_g\n1,1.4,2,1e-5\n2,3,4.5,1e-4\n' \
+    >"$T/req.csv"
+"$M" analyze "$F" --requirement "$T/req.csv" >"$T/req_oto.csv" || fail "--requirement custom"
+[ "$(wc -l <"$T/req_oto.csv")" -eq 3 ] || fail "custom requirement rows"
+awk -F, 'NR == FNR { if (FNR > 1) { f[FNR] = $1; p[FNR] = $5; n = FNR }; next }
+    FNR > 1 { s = 0; for (k = 2; k <= n; k++) if (f[k] >= $1 && f[k] < $3) s += p[k]
+        r = sqrt(s * 142 / 2048); if ((($7 - r) / r)^2 > 1e-12) { print "band", $1, $7, r; bad = 1 }
+        ok = ($7 <= $8) ? "true" : "false"; if ($9 != ok) bad = 1 }
+    END { exit bad }' "$T/psd.csv" "$T/req_oto.csv" || fail "custom requirement values"
+"$M" predict "$F" --model passive --requirement "$T/req.csv" | awk 'END { exit NR != 3 }' \
+    || fail "predict --requirement"
+printf 'lo,c,hi,g\n1,1.4,2,1e-5\n' >"$T/req_hdr.csv"
+bad 2 analyze "$F" --requirement "$T/req_hdr.csv"
+printf 'band_lower_hz,band_center_hz,band_upper_hz,requirement_rms_g\n1,1.4,2,1e-5\n1.5,2,3,1e-5\n' \
+    >"$T/req_overlap.csv"
+bad 2 analyze "$F" --requirement "$T/req_overlap.csv"
+printf 'band_lower_hz,band_center_hz,band_upper_hz,requirement_rms_g\n1,1.4,2,x\n' >"$T/req_nan.csv"
+bad 2 analyze "$F" --requirement "$T/req_nan.csv"
+printf 'band_lower_hz,band_center_hz,band_upper_hz,requirement_rms_g\n' >"$T/req_empty.csv"
+bad 2 analyze "$F" --requirement "$T/req_empty.csv"
+bad 2 analyze "$F" --requirement "$T/none.csv"
+bad 2 analyze "$F" --psd --requirement "$T/req.csv"
+bad 2 predict "$F" --model passive --psd --requirement "$T/req.csv"
+
 # --- CSV export (od, independent of mgiso) gives the same OTO --------------
 od -An -v -t f4 -w16 "$F" | awk 'BEGIN { print "t_s,ax,ay,az" }
     { printf "%.9g,%.9g,%.9g,%.9g\n", $1, $2, $3, $4 }' >"$T/sams.csv"
