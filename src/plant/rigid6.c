@@ -1,0 +1,383 @@
+/* The payload as a 6-DOF rigid body on attractive magnets above a moving
+ * base (see rigid6.h for frames and conventions). */
+#include "mgiso/rigid6.h"
+
+#include <math.h>
+#include <string.h>
+
+static inline void cross3(const double a[3], const double b[3], double o[3])
+{
+    o[0] = a[1] * b[2] - a[2] * b[1];
+    o[1] = a[2] * b[0] - a[0] * b[2];
+    o[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+static inline double dot3(const double a[3], const double b[3])
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static inline void matvec(const double m[3][3], const double v[3], double o[3])
+{
+    for (int i = 0; i < 3; i++)
+        o[i] = m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2];
+}
+
+static inline void mattvec(const double m[3][3], const double v[3], double o[3])
+{
+    for (int i = 0; i < 3; i++)
+        o[i] = m[0][i] * v[0] + m[1][i] * v[1] + m[2][i] * v[2];
+}
+
+void mgi_quat_to_rot(const double q[4], double r[3][3])
+{
+    double w = q[0], x = q[1], y = q[2], z = q[3];
+    r[0][0] = 1 - 2 * (y * y + z * z);
+    r[0][1] = 2 * (x * y - w * z);
+    r[0][2] = 2 * (x * z + w * y);
+    r[1][0] = 2 * (x * y + w * z);
+    r[1][1] = 1 - 2 * (x * x + z * z);
+    r[1][2] = 2 * (y * z - w * x);
+    r[2][0] = 2 * (x * z - w * y);
+    r[2][1] = 2 * (y * z + w * x);
+    r[2][2] = 1 - 2 * (x * x + y * y);
+}
+
+void mgi_rotvec_to_rot(const double v[3], double r[3][3])
+{
+    double th = sqrt(dot3(v, v));
+    double q[4] = { 1.0, 0.5 * v[0], 0.5 * v[1], 0.5 * v[2] };
+    if (th > 1e-12) { /* exact; the series branch avoids 0/0 */
+        double s = sin(0.5 * th) / th;
+        q[0] = cos(0.5 * th);
+        q[1] = s * v[0], q[2] = s * v[1], q[3] = s * v[2];
+    }
+    mgi_quat_to_rot(q, r);
+}
+
+void mgi_rigid6_base_prepare(const mgi_six_base_motion *m, mgi_rigid6_base *b)
+{
+    memcpy(b->pos_m, m->pos_m, sizeof b->pos_m);
+    memcpy(b->vel_m_s, m->vel_m_s, sizeof b->vel_m_s);
+    memcpy(b->angvel_rad_s, m->angvel_rad_s, sizeof b->angvel_rad_s);
+    mgi_rotvec_to_rot(m->rot_rad, b->rot);
+    b->level = m->rot_rad[0] == 0.0 && m->rot_rad[1] == 0.0 && m->rot_rad[2] == 0.0;
+}
+
+static mgi_status invert_inertia(const double in[3][3], double out[3][3], mgi_error *err)
+{
+    double c[3][3];
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) {
+            if (!isfinite(in[i][j]) || fabs(in[i][j] - in[j][i]) > 1e-12 * (1 + fabs(in[i][j])))
+                return mgi_error_set(err, MGI_EINVAL, "inertia tensor must be finite and symmetric");
+            int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+            c[j][i] = in[i1][j1] * in[i2][j2] - in[i1][j2] * in[i2][j1];
+        }
+    double det = in[0][0] * c[0][0] + in[0][1] * c[1][0] + in[0][2] * c[2][0];
+    double m1 = in[0][0] * in[1][1] - in[0][1] * in[1][0];
+    if (!(in[0][0] > 0 && m1 > 0 && det > 0)) /* Sylvester: positive definite */
+        return mgi_error_set(err, MGI_EINVAL, "inertia tensor must be positive definite");
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            out[i][j] = c[i][j] / det;
+    return MGI_OK;
+}
+
+static int point_index(mgi_rigid6 *p, const double x[3])
+{
+    for (size_t k = 0; k < p->n_points; k++)
+        if (fabs(p->point[k][0] - x[0]) + fabs(p->point[k][1] - x[1]) +
+                fabs(p->point[k][2] - x[2]) < 1e-12)
+            return (int)k;
+    memcpy(p->point[p->n_points], x, 3 * sizeof(double));
+    return (int)p->n_points++;
+}
+
+mgi_status mgi_rigid6_init(mgi_rigid6 *p, const mgi_six_layout *l, const double *umb_k,
+                           const double *umb_c, mgi_error *err)
+{
+    memset(p, 0, sizeof *p);
+    p->layout = l;
+    mgi_status st = invert_inertia(l->inertia_kg_m2, p->inv_inertia, err);
+    if (st)
+        return st;
+    for (int i = 0; i < 36; i++) {
+        double k = umb_k ? umb_k[i] : 0.0, c = umb_c ? umb_c[i] : 0.0;
+        if (!isfinite(k) || !isfinite(c))
+            return mgi_error_set(err, MGI_EINVAL, "umbilical matrix entry %d is not finite", i);
+        p->umb_k[i / 6][i % 6] = k;
+        p->umb_c[i / 6][i % 6] = c;
+        p->has_umbilical |= (k != 0.0 || c != 0.0);
+    }
+    for (size_t s = 0; s < l->n_sites; s++)
+        p->site_point[s] = point_index(p, l->site[s].pos_m);
+    for (size_t j = 0; j < l->n_magnets; j++) {
+        const mgi_six_magnet *m = &l->mag[j];
+        p->mag_point[j] = point_index(p, m->pos_m);
+        p->mag_c0[j] = dot3(m->dir, m->pos_m) + m->gap_m;
+    }
+    p->min_gap_m = 1e-5;
+    return MGI_OK;
+}
+
+void mgi_rigid6_state_nominal(const mgi_rigid6_base *b, mgi_rigid6_state *s)
+{
+    memcpy(s->r, b->pos_m, sizeof s->r);
+    /* q from the base rotation matrix (trace branch: base angles are small). */
+    const double (*m)[3] = b->rot;
+    double tr = m[0][0] + m[1][1] + m[2][2];
+    if (tr > 0) {
+        double w = 0.5 * sqrt(1.0 + tr);
+        s->q[0] = w;
+        s->q[1] = (m[2][1] - m[1][2]) / (4 * w);
+        s->q[2] = (m[0][2] - m[2][0]) / (4 * w);
+        s->q[3] = (m[1][0] - m[0][1]) / (4 * w);
+    } else {
+        s->q[0] = 1, s->q[1] = s->q[2] = s->q[3] = 0;
+    }
+    memcpy(s->v, b->vel_m_s, sizeof s->v);
+    mattvec(m, b->angvel_rad_s, s->w); /* body = base axes at the nominal pose */
+}
+
+/* The payload seen from the base: rotation, CG position (base axes) and
+ * every distinct body point rotated into base axes. */
+typedef struct {
+    double rot[3][3];  /* body to world */
+    double rrel[3][3]; /* body to base */
+    double r_b[3];     /* CG relative to the base origin, base axes */
+    double arm[MGI_RIGID6_MAX_POINTS][3];
+} pose_cache;
+
+static void pose_prepare(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
+                         pose_cache *c)
+{
+    mgi_quat_to_rot(s->q, c->rot);
+    double dr[3] = { s->r[0] - b->pos_m[0], s->r[1] - b->pos_m[1], s->r[2] - b->pos_m[2] };
+    if (b->level) { /* the common case of a translating base: Rb = I */
+        memcpy(c->rrel, c->rot, sizeof c->rrel);
+        memcpy(c->r_b, dr, sizeof c->r_b);
+    } else {
+        for (int i = 0; i < 3; i++) /* rrel = Rb^T R */
+            for (int j = 0; j < 3; j++)
+                c->rrel[i][j] = b->rot[0][i] * c->rot[0][j] + b->rot[1][i] * c->rot[1][j] +
+                                b->rot[2][i] * c->rot[2][j];
+        mattvec(b->rot, dr, c->r_b);
+    }
+    for (size_t k = 0; k < p->n_points; k++)
+        matvec(c->rrel, p->point[k], c->arm[k]);
+}
+
+static inline void apply(const double f[3], const double arm[3], double force[3],
+                         double torque[3])
+{
+    force[0] += f[0], force[1] += f[1], force[2] += f[2];
+    torque[0] += arm[1] * f[2] - arm[2] * f[1];
+    torque[1] += arm[2] * f[0] - arm[0] * f[2];
+    torque[2] += arm[0] * f[1] - arm[1] * f[0];
+}
+
+static inline double gap_of(const mgi_rigid6 *p, const pose_cache *c, size_t j)
+{
+    const double *d = p->layout->mag[j].dir, *a = c->arm[p->mag_point[j]];
+    return p->mag_c0[j] - d[0] * (c->r_b[0] + a[0]) - d[1] * (c->r_b[1] + a[1]) -
+           d[2] * (c->r_b[2] + a[2]);
+}
+
+/* Force and torque (base axes) of the magnets. */
+static void magnet_forces(const mgi_rigid6 *p, const pose_cache *c, const double *cur,
+                          double force[3], double torque[3])
+{
+    const mgi_six_layout *l = p->layout;
+    double fp[MGI_RIGID6_MAX_POINTS][3];
+    for (size_t k = 0; k < p->n_points; k++) /* not the whole array: it is hot */
+        fp[k][0] = fp[k][1] = fp[k][2] = 0.0;
+    for (size_t j = 0; j < l->n_magnets; j++) {
+        double h = gap_of(p, c, j);
+        h = h > p->min_gap_m ? h : p->min_gap_m;
+        double fm = l->mag[j].kappa_n_m2_per_a2 * cur[j] * cur[j] / (h * h);
+        double *f = fp[p->mag_point[j]];
+        const double *d = l->mag[j].dir;
+        f[0] += fm * d[0], f[1] += fm * d[1], f[2] += fm * d[2];
+    }
+    for (size_t k = 0; k < p->n_points; k++)
+        apply(fp[k], c->arm[k], force, torque);
+}
+
+/* Push of a stop (>= 0) at excursion d with rate dd along its axis. */
+static double stop_push(const mgi_six_layout *l, double d, double dd)
+{
+    double lim = 0.5 * l->stroke_m, pen = fabs(d) - lim;
+    double sg = d > 0 ? 1.0 : -1.0;
+    double push = l->stop_stiffness_n_m * pen + l->stop_damping_n_s_m * dd * sg;
+    return push > 0.0 ? push : 0.0;
+}
+
+/* Rate of the site point relative to its base point, base axes (the
+ * rotation of the base axes themselves is second order and left out). */
+static void site_rate(const mgi_rigid6_state *s, const mgi_rigid6_base *b, const pose_cache *c,
+                      const double arm_b[3], const double site_pos[3], double out[3])
+{
+    double arm_w[3], w_w[3], t1[3], barm[3], t2[3], dv[3];
+    matvec(b->rot, arm_b, arm_w);
+    matvec(c->rot, s->w, w_w);
+    cross3(w_w, arm_w, t1);
+    matvec(b->rot, site_pos, barm);
+    cross3(b->angvel_rad_s, barm, t2);
+    for (int k = 0; k < 3; k++)
+        dv[k] = s->v[k] + t1[k] - b->vel_m_s[k] - t2[k];
+    mattvec(b->rot, dv, out);
+}
+
+static void stop_forces(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
+                        const pose_cache *c, double force[3], double torque[3])
+{
+    const mgi_six_layout *l = p->layout;
+    double lim = 0.5 * l->stroke_m;
+    for (size_t si = 0; si < l->n_sites; si++) {
+        const double *arm = c->arm[p->site_point[si]], *pos = l->site[si].pos_m;
+        double rel[3] = { c->r_b[0] + arm[0] - pos[0], c->r_b[1] + arm[1] - pos[1],
+                          c->r_b[2] + arm[2] - pos[2] };
+        if (dot3(rel, rel) <= lim * lim) /* |axis . rel| <= |rel|: no contact */
+            continue;
+        double vrel[3];
+        bool have_rate = false;
+        for (int a = 0; a < 3; a++) {
+            const double *e = l->site[si].axis[a];
+            double d = dot3(e, rel);
+            if (fabs(d) <= lim)
+                continue;
+            if (!have_rate)
+                site_rate(s, b, c, arm, pos, vrel), have_rate = true;
+            double push = stop_push(l, d, dot3(e, vrel)), sg = d > 0 ? -push : push;
+            double f[3] = { sg * e[0], sg * e[1], sg * e[2] };
+            apply(f, arm, force, torque);
+        }
+    }
+}
+
+/* Umbilical on the relative pose [dr; dtheta] (base axes). */
+static void umbilical(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
+                      const pose_cache *c, double force[3], double torque[3])
+{
+    double e[6], de[6], dv[3], w_w[3], dw[3];
+    memcpy(e, c->r_b, sizeof c->r_b);
+    e[3] = 0.5 * (c->rrel[2][1] - c->rrel[1][2]);
+    e[4] = 0.5 * (c->rrel[0][2] - c->rrel[2][0]);
+    e[5] = 0.5 * (c->rrel[1][0] - c->rrel[0][1]);
+    matvec(c->rot, s->w, w_w);
+    for (int k = 0; k < 3; k++)
+        dv[k] = s->v[k] - b->vel_m_s[k], dw[k] = w_w[k] - b->angvel_rad_s[k];
+    mattvec(b->rot, dv, de);
+    mattvec(b->rot, dw, de + 3);
+    for (int i = 0; i < 6; i++) {
+        double w = 0.0;
+        for (int j = 0; j < 6; j++)
+            w -= p->umb_k[i][j] * e[j] + p->umb_c[i][j] * de[j];
+        if (i < 3)
+            force[i] += w;
+        else
+            torque[i - 3] += w;
+    }
+}
+
+void mgi_rigid6_deriv(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
+                      const double *current_a, const double g[3], double *ds)
+{
+    const mgi_six_layout *l = p->layout;
+    pose_cache c;
+    pose_prepare(p, s, b, &c);
+    double fb[3] = { 0, 0, 0 }, tb[3] = { 0, 0, 0 }; /* base axes, about the CG */
+    magnet_forces(p, &c, current_a, fb, tb);
+    stop_forces(p, s, b, &c, fb, tb);
+    if (p->has_umbilical)
+        umbilical(p, s, b, &c, fb, tb);
+    double fw[3], tbody[3], iw[3], gyro[3];
+    if (b->level)
+        memcpy(fw, fb, sizeof fw);
+    else
+        matvec(b->rot, fb, fw);
+    mattvec(c.rrel, tb, tbody); /* base to body */
+    /* Euler's equations in the body frame. */
+    matvec(l->inertia_kg_m2, s->w, iw);
+    cross3(s->w, iw, gyro);
+    for (int k = 0; k < 3; k++)
+        tbody[k] -= gyro[k];
+    const double *q = s->q, *w = s->w;
+    memcpy(ds, s->v, 3 * sizeof(double));
+    ds[3] = 0.5 * (-q[1] * w[0] - q[2] * w[1] - q[3] * w[2]);
+    ds[4] = 0.5 * (q[0] * w[0] + q[2] * w[2] - q[3] * w[1]);
+    ds[5] = 0.5 * (q[0] * w[1] + q[3] * w[0] - q[1] * w[2]);
+    ds[6] = 0.5 * (q[0] * w[2] + q[1] * w[1] - q[2] * w[0]);
+    for (int k = 0; k < 3; k++)
+        ds[7 + k] = fw[k] / l->mass_kg + g[k];
+    matvec(p->inv_inertia, tbody, ds + 10);
+}
+
+static void axpy(const mgi_rigid6_state *s, const double *k, double h, mgi_rigid6_state *o)
+{
+    const double *x = s->r; /* the struct is 13 contiguous doubles */
+    double *y = o->r;
+    for (int i = 0; i < 13; i++)
+        y[i] = x[i] + h * k[i];
+}
+
+void mgi_rigid6_rk4(const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_rigid6_base *b0,
+                    const mgi_rigid6_base *bh, const mgi_rigid6_base *b1,
+                    const double *current_a, const double g[3], double dt)
+{
+    double k1[13], k2[13], k3[13], k4[13];
+    mgi_rigid6_state t;
+    mgi_rigid6_deriv(p, s, b0, current_a, g, k1);
+    axpy(s, k1, 0.5 * dt, &t);
+    mgi_rigid6_deriv(p, &t, bh, current_a, g, k2);
+    axpy(s, k2, 0.5 * dt, &t);
+    mgi_rigid6_deriv(p, &t, bh, current_a, g, k3);
+    axpy(s, k3, dt, &t);
+    mgi_rigid6_deriv(p, &t, b1, current_a, g, k4);
+    double *y = s->r;
+    for (int i = 0; i < 13; i++)
+        y[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    double n = sqrt(s->q[0] * s->q[0] + s->q[1] * s->q[1] + s->q[2] * s->q[2] + s->q[3] * s->q[3]);
+    for (int i = 0; i < 4; i++)
+        s->q[i] /= n;
+}
+
+void mgi_rigid6_measure(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
+                        double *gap_m, double *disp_m)
+{
+    const mgi_six_layout *l = p->layout;
+    pose_cache c;
+    pose_prepare(p, s, b, &c);
+    for (size_t j = 0; gap_m && j < l->n_magnets; j++)
+        gap_m[j] = gap_of(p, &c, j);
+    for (size_t si = 0; disp_m && si < l->n_sites; si++) {
+        const double *arm = c.arm[p->site_point[si]], *pos = l->site[si].pos_m;
+        double rel[3] = { c.r_b[0] + arm[0] - pos[0], c.r_b[1] + arm[1] - pos[1],
+                          c.r_b[2] + arm[2] - pos[2] };
+        for (int a = 0; a < 3; a++)
+            disp_m[3 * si + (size_t)a] = dot3(l->site[si].axis[a], rel);
+    }
+}
+
+void mgi_rigid6_gaps(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
+                     double *gap_m)
+{
+    mgi_rigid6_measure(p, s, b, gap_m, NULL);
+}
+
+void mgi_rigid6_site_disp(const mgi_rigid6 *p, const mgi_rigid6_state *s,
+                          const mgi_rigid6_base *b, double *disp_m)
+{
+    mgi_rigid6_measure(p, s, b, NULL, disp_m);
+}
+
+void mgi_rigid6_pose(const mgi_rigid6_state *s, double dof[6])
+{
+    memcpy(dof, s->r, 3 * sizeof(double));
+    double vn = sqrt(s->q[1] * s->q[1] + s->q[2] * s->q[2] + s->q[3] * s->q[3]);
+    double w = s->q[0] >= 0 ? s->q[0] : -s->q[0], sg = s->q[0] >= 0 ? 1.0 : -1.0;
+    double ang = 2.0 * atan2(vn, w), k = vn > 1e-15 ? sg * ang / vn : 2.0 * sg;
+    for (int i = 0; i < 3; i++)
+        dof[3 + i] = k * s->q[1 + i];
+}
