@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "cli/cli.h"
+#include "cli/predict_sim.h"
 #include "cli/record.h"
 #include "mgiso/models.h"
 #include "mgiso/oto.h"
@@ -300,12 +301,45 @@ out:
     return rc;
 }
 
-/* The time-domain prediction needs the simulation layer (not in this build). */
+/* Adds b to a (n values). */
+static void accumulate(double *a, const double *b, size_t n)
+{
+    for (size_t k = 0; k < n; k++)
+        a[k] += b[k];
+}
+
+/* The record drives the scenario's base, axis by axis (a 1-DOF isolator per
+ * axis, as in the frequency domain); the sum adds the three PSDs. */
 static int run_scenario(options *o)
 {
-    return mgi_cli_runtime(cmd, "--scenario %s: time-domain prediction needs the simulation "
-                           "layer, which this build does not have yet (use --model)",
-                           o->scenario);
+    const int first = o->axis == 3 ? 0 : o->axis, last = o->axis == 3 ? 2 : o->axis;
+    mgi_rec_psd p = { 0 }, q;
+    double *payload = NULL, *pq, *mag = NULL;
+    int rc = MGI_EXIT_OK;
+    for (int a = first; a <= last && !rc; a++) {
+        if ((rc = mgi_predict_sim(cmd, o->scenario, &o->rec, a, a == first ? &p : &q,
+                                  a == first ? &payload : &pq, &o->rate_hz)))
+            break;
+        if (a == first)
+            continue;
+        accumulate(p.psd_g2hz[3], q.psd_g2hz[3], p.n_freq);
+        accumulate(payload, pq, p.n_freq);
+        mgi_rec_psd_free(&q);
+        free(pq);
+    }
+    if (!rc && !(mag = malloc(p.n_freq * sizeof *mag)))
+        rc = mgi_cli_runtime(cmd, "out of memory");
+    if (!rc) {
+        /* The transmissibility the simulation shows, from the two PSDs. */
+        for (size_t k = 0; k < p.n_freq; k++)
+            mag[k] = p.psd_g2hz[3][k] > 0.0 ? sqrt(payload[k] / p.psd_g2hz[3][k]) : NAN;
+        rc = o->psd ? write_psd(o, &p, p.psd_g2hz[3], payload, mag)
+                    : write_oto(o, &p, p.psd_g2hz[3], payload);
+    }
+    free(mag);
+    free(payload);
+    mgi_rec_psd_free(&p);
+    return rc;
 }
 
 int mgi_cmd_predict(int argc, char **argv)

@@ -149,6 +149,38 @@ paste -d, "$T/oto.csv" "$T/po.csv" | awk -F, 'NR > 1 {
     | python3 -c 'import json,sys; d = json.load(sys.stdin); assert d["record"]["model"]["name"] == "passive"' \
     || fail "predict json"
 
+# --- predict --scenario: the record through a simulated inertial-velocity
+# isolator (time domain) against --model (frequency domain, closed form).
+# Same bin width: 2048 at 142 Hz and 72113 at the 5 kHz controller rate.
+cat >"$T/iv.cfg" <<'EOF'
+plant = {
+  mass_kg = 10.0;
+  gravity_g = 0.0;
+  spring = { fn_hz = 0.5; zeta = 0.0; };
+  stops = { stroke_m = 1.0; stiffness_n_per_m = 1.0e6; damping_n_s_per_m = 1900.0; };
+};
+actuator = { kind = "lorentz"; gain_n_per_a = 10.0; current_max_a = 100.0; bandwidth_hz = 0.0; };
+controller = { velocity_zeta = 0.7; leak_hz = 0.001; };
+environment = { base = ( { type = "sine"; level_g = 1.0e-3; freq_hz = 2.0; } ); };
+sim = { rate_hz = 5000.0; duration_s = 1.0; };
+EOF
+"$M" predict "$F" --scenario "$T/iv.cfg" --nfft 72113 >"$T/ps.csv" || fail "predict --scenario"
+[ "$(head -1 "$T/ps.csv")" = "$(head -1 "$T/po.csv")" ] || fail "scenario header"
+"$M" predict "$F" --model inertial-velocity --fn 0.5 --zeta 0.7 >"$T/pm.csv" || fail "model 0.5"
+# Bands 0.2 to 8 Hz: the simulated base is the record (1%: linear
+# interpolation between samples), the payload/base ratio the model's (6%:
+# Welch leakage on a -40 dB/decade slope differs between the two rates).
+paste -d, "$T/pm.csv" "$T/ps.csv" | awk -F, 'NR > 1 && $2 >= 0.2 && $2 <= 8 { n++
+    b = $11 / $4; r = ($12 / $11) / ($5 / $4)
+    if (b < 0.99 || b > 1.01) { print "base", $2, b; bad = 1 }
+    if (r < 0.94 || r > 1.06) { print "ratio", $2, r; bad = 1 }
+} END { if (n < 10) bad = 1; exit bad }' || fail "scenario vs model"
+bad 2 predict "$F" --scenario "$S/examples/lab-isolation.cfg"   # 6-DOF: no recorded base
+"$M" predict "$F" --scenario "$S/examples/lorentz-1dof.cfg" --axis z --psd >"$T/pz.csv" \
+    || fail "predict --scenario --psd"
+awk -F, 'NR > 1 && $2 > 0 { r = sqrt($4 / $2); if ((($3 - r) / r)^2 > 1e-12) bad = 1 }
+    END { exit bad }' "$T/pz.csv" || fail "scenario transmissibility column"
+
 # --- plots -------------------------------------------------------------------
 png() { [ "$(od -An -c -N4 "$1" | tr -d ' ')" = "211PNG" ] || fail "not a PNG: $1"; }
 "$M" analyze "$F" --plot "$T/o.png" >/dev/null && png "$T/o.png" || fail "oto plot"
@@ -223,7 +255,7 @@ bad 2 predict "$F" --model feedforward --ff-scale-error 1.5
 bad 2 predict "$F" --model passive --scenario x.cfg
 bad 2 predict "$F" --model passive --psd --oto
 bad 2 predict "$F" --model passive --axis w
-bad 1 predict "$F" --scenario x.cfg         # needs the simulation layer
+bad 2 predict "$F" --scenario x.cfg         # no such file
 "$M" analyze --help | grep -q "usage: mgiso analyze" || fail "analyze --help"
 "$M" predict --help | grep -q "usage: mgiso predict" || fail "predict --help"
 

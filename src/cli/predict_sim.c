@@ -1,0 +1,204 @@
+/* Time-domain prediction: the measured record as the base of a simulated
+ * 1-DOF isolator (see predict_sim.h). */
+#include "cli/predict_sim.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli/cli.h"
+#include "mgiso/env_source.h"
+#include "mgiso/scenario.h"
+#include "mgiso/sim_axis.h"
+#include "mgiso/six_scenario.h"
+#include "mgiso/units.h"
+
+#define CHUNK 1024
+
+typedef struct {
+    double *t, *a; /* the chosen axis, m/s^2 */
+    size_t n, cap;
+    int axis;
+    bool oom;
+} axis_buf;
+
+static void push_axis(void *ctx, const double *const *x, size_t n)
+{
+    axis_buf *b = ctx;
+    if (b->oom)
+        return;
+    if (b->n + n > b->cap) {
+        size_t cap = b->cap ? b->cap : 4096;
+        while (cap < b->n + n)
+            cap *= 2;
+        double *a = realloc(b->a, cap * sizeof *a);
+        if (!a) {
+            b->oom = true;
+            return;
+        }
+        b->a = a;
+        b->cap = cap;
+    }
+    memcpy(b->a + b->n, x[b->axis], n * sizeof *b->a);
+    b->n += n;
+}
+
+/* The record's axis, with time from the sample index: the reader has
+ * checked the steps, and the simulation starts at t = 0. */
+static int read_axis(const char *cmd, const mgi_rec_opts *o, int axis, axis_buf *b,
+                     mgi_accel_info *info)
+{
+    mgi_accel_reader *r = NULL;
+    int rc = mgi_rec_open(cmd, o, &r);
+    if (rc)
+        return rc;
+    *info = *mgi_accel_info_of(r);
+    b->axis = axis;
+    rc = mgi_rec_stream(cmd, r, push_axis, b);
+    mgi_accel_close(r);
+    if (rc)
+        return rc;
+    if (b->oom || !(b->t = malloc(b->n * sizeof *b->t)))
+        return mgi_cli_runtime(cmd, "out of memory for the record");
+    for (size_t i = 0; i < b->n; i++)
+        b->t[i] = (double)i / info->sample_rate_hz;
+    return MGI_EXIT_OK;
+}
+
+/* The scenario, run for the record's span, its base sources replaced. */
+static int load_setup(const char *cmd, const char *scenario, const axis_buf *b,
+                      mgi_axis_setup *setup)
+{
+    const mgi_scenario_opts opts = { .has_duration = true, .duration_s = b->t[b->n - 1] };
+    mgi_env_source rec;
+    mgi_error err;
+    /* The 6-DOF base is a sum of sine lines (six_env.h): no record source. */
+    if (mgi_six_scenario_is_sixdof(scenario))
+        return mgi_cli_fail(cmd, "--scenario %s: a 6-DOF scenario cannot take a recorded base "
+                            "yet (accepted: a 1-DOF scenario, e.g. examples/lorentz-1dof.cfg)",
+                            scenario);
+    if (mgi_scenario_load(scenario, &opts, setup, &err))
+        return mgi_cli_fail(cmd, "%s", err.msg);
+    for (size_t i = 0; i < setup->env.n_base; i++)
+        mgi_env_source_free(&setup->env.base[i]);
+    setup->env.n_base = 0;
+    mgi_status st = mgi_env_record_from(&rec, b->t, b->a, b->n, &err);
+    if (!st && (st = mgi_env_add_base(&setup->env, &rec, &err)))
+        mgi_env_source_free(&rec);
+    if (!st)
+        st = mgi_axis_setup_check(setup, &err);
+    return st ? mgi_rec_exit(cmd, st, &err) : MGI_EXIT_OK;
+}
+
+/* Base and payload acceleration after the settle time, in chunks. */
+typedef struct {
+    mgi_welch *w;
+    double settle_s;
+    double base[CHUNK], payload[CHUNK];
+    size_t n;
+} sampler;
+
+static void flush(sampler *s)
+{
+    const double *x[2] = { s->base, s->payload };
+    mgi_welch_push(s->w, x, s->n);
+    s->n = 0;
+}
+
+static void on_sample(void *ctx, const mgi_axis_sample *smp)
+{
+    sampler *s = ctx;
+    if (smp->t_s < s->settle_s)
+        return;
+    s->base[s->n] = smp->base_accel_m_s2;
+    s->payload[s->n++] = smp->payload_accel_m_s2;
+    if (s->n == CHUNK)
+        flush(s);
+}
+
+static int simulate(const char *cmd, const char *scenario, const mgi_rec_opts *o,
+                    const mgi_axis_setup *setup, mgi_rec_psd *out, double **payload)
+{
+    mgi_axis_sim sim;
+    mgi_error err;
+    sampler *s = calloc(1, sizeof *s);
+    if (!s)
+        return mgi_cli_runtime(cmd, "out of memory");
+    int rc = mgi_rec_exit(cmd, mgi_axis_sim_init(&sim, setup, &err), &err);
+    if (rc) {
+        free(s);
+        return rc;
+    }
+    const double rate = setup->sim.rate_hz;
+    const uint64_t total = mgi_axis_sim_total_steps(&sim);
+    const double settle_steps = ceil(setup->sim.settle_s * rate);
+    const size_t n = total > settle_steps ? (size_t)(total - (uint64_t)settle_steps) : 0;
+    mgi_accel_info at_rate = out->info;
+    at_rate.sample_rate_hz = rate;
+    at_rate.n_samples = n;
+    if ((rc = mgi_rec_segments(cmd, o, &at_rate, &out->nfft, &out->noverlap)))
+        goto out;
+    const mgi_welch_config cfg = { 2, out->nfft, out->noverlap, rate, NULL, NULL };
+    if ((rc = mgi_rec_exit(cmd, mgi_welch_create(&cfg, &s->w, &err), &err)))
+        goto out;
+    s->settle_s = setup->sim.settle_s;
+    sim.on_sample = on_sample;
+    sim.sample_ctx = s;
+    if (mgi_axis_sim_run(&sim, total)) {
+        rc = mgi_cli_runtime(cmd, "%s: the simulation failed at t = %g s (the plant state "
+                             "went non-finite)", scenario, mgi_sim_driver_time(&sim.drv));
+        goto out;
+    }
+    flush(s);
+    out->n_freq = mgi_welch_n_freq(s->w);
+    out->df_hz = mgi_welch_df_hz(s->w);
+    out->n_segments = mgi_welch_n_segments(s->w);
+    out->psd_g2hz[3] = malloc(out->n_freq * sizeof(double));
+    *payload = malloc(out->n_freq * sizeof(double));
+    if (!out->psd_g2hz[3] || !*payload) {
+        rc = mgi_cli_runtime(cmd, "out of memory");
+        goto out;
+    }
+    if ((rc = mgi_rec_exit(cmd, mgi_welch_psd(s->w, 0, out->psd_g2hz[3], &err), &err)) ||
+        (rc = mgi_rec_exit(cmd, mgi_welch_psd(s->w, 1, *payload, &err), &err)))
+        goto out;
+    for (size_t k = 0; k < out->n_freq; k++) {
+        out->psd_g2hz[3][k] /= MGI_G0_M_S2 * MGI_G0_M_S2;
+        (*payload)[k] /= MGI_G0_M_S2 * MGI_G0_M_S2;
+    }
+out:
+    mgi_welch_free(s->w);
+    free(s);
+    mgi_axis_sim_free(&sim);
+    return rc;
+}
+
+int mgi_predict_sim(const char *cmd, const char *scenario, const mgi_rec_opts *o, int axis,
+                    mgi_rec_psd *out, double **payload, double *rate_hz)
+{
+    axis_buf b = { 0 };
+    mgi_axis_setup setup;
+    memset(out, 0, sizeof *out);
+    memset(&setup, 0, sizeof setup);
+    *payload = NULL;
+    int rc = read_axis(cmd, o, axis, &b, &out->info);
+    bool loaded = false;
+    if (!rc) {
+        loaded = true;
+        rc = load_setup(cmd, scenario, &b, &setup);
+    }
+    free(b.t);
+    free(b.a);
+    if (!rc) {
+        *rate_hz = setup.sim.rate_hz;
+        rc = simulate(cmd, scenario, o, &setup, out, payload);
+    }
+    if (loaded)
+        mgi_axis_setup_free(&setup);
+    if (rc) {
+        mgi_rec_psd_free(out);
+        free(*payload);
+        *payload = NULL;
+    }
+    return rc;
+}
