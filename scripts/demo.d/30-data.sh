@@ -19,4 +19,14 @@ awk -F, 'NR > 1 { n++; if ($7 == "false") { over++; l = l " " $2 }
     END { printf "  isolated (inertial-velocity, fn 0.1 Hz, zeta 0.7): %d of %d bands over (centres, Hz:%s)\n", over, n, l
           printf "  1-5 Hz bands, RMS: base %.3g ug, payload %.3g ug\n", sqrt(b) * 1e6, sqrt(p) * 1e6 }' \
     "$OUT/sams-predict-oto.csv"
+# Time domain: the record drives the base of the simulated Lorentz isolator
+# of examples/lorentz-1dof.cfg (fn 0.5 Hz, passive zeta 0.05, inertial
+# velocity feedback zeta 0.7), axis by axis.
+"$M" predict "$SAMS" --scenario examples/lorentz-1dof.cfg \
+    --plot "$OUT/sams-predict-scenario-oto.png" >"$OUT/sams-predict-scenario-oto.csv"
+awk -F, 'NR > 1 { n++; if ($7 == "false") { over++; l = l " " $2 }
+                  if ($2 >= 1 && $2 <= 5) { b += $4^2; p += $5^2 } }
+    END { printf "  simulated (examples/lorentz-1dof.cfg): %d of %d bands over (centres, Hz:%s)\n", over, n, l
+          printf "  1-5 Hz bands, RMS: base %.3g ug, payload %.3g ug\n", sqrt(b) * 1e6, sqrt(p) * 1e6 }' \
+    "$OUT/sams-predict-scenario-oto.csv"
 echo
