@@ -34,6 +34,21 @@ static const char *const axis_names[] = { "x", "y", "z", "sum", NULL };
 static const char *const base_labels[] = { "base (measured, x)", "base (measured, y)",
                                            "base (measured, z)",
                                            "base (measured, vector sum)" };
+static const char *const sim_base_labels[] = { "base (simulated from the record, x)",
+                                               "base (simulated from the record, y)",
+                                               "base (simulated from the record, z)",
+                                               "base (simulated from the record, sum)" };
+
+/* Plot legends: measured base and model, or both simulated. */
+static const char *base_label(const options *o)
+{
+    return (o->scenario ? sim_base_labels : base_labels)[o->axis];
+}
+
+static const char *payload_label(const options *o)
+{
+    return o->scenario ? "payload (simulated)" : "payload (predicted)";
+}
 
 static void help(void)
 {
@@ -195,7 +210,7 @@ static int transmissibility(const options *o, const mgi_rec_psd *p, double *mag)
     return MGI_EXIT_OK;
 }
 
-static int plot_psd(const char *path, const char *base_label, const double *rows, size_t n)
+static int plot_psd(const char *path, const options *o, const double *rows, size_t n)
 {
     double *buf = malloc(3 * n * sizeof *buf);
     if (!buf)
@@ -205,8 +220,8 @@ static int plot_psd(const char *path, const char *base_label, const double *rows
         buf[n + k - 1] = rows[4 * k + 1];
         buf[2 * n + k - 1] = rows[4 * k + 3];
     }
-    const mgi_plot_series s[2] = { { buf, buf + n, n - 1, base_label, 0 },
-                                   { buf, buf + 2 * n, n - 1, "payload (predicted)", 0 } };
+    const mgi_plot_series s[2] = { { buf, buf + n, n - 1, base_label(o), 0 },
+                                   { buf, buf + 2 * n, n - 1, payload_label(o), 0 } };
     mgi_plot_axes ax = { .title = "Predicted isolated PSD", .xlabel = "frequency (Hz)",
                          .ylabel = "PSD (g^2/Hz)", .logx = true, .logy = true };
     const double *y[2] = { s[0].y, s[1].y };
@@ -234,7 +249,7 @@ static int write_psd(const options *o, const mgi_rec_psd *p, const double *base,
         r[2] = mag[k];
         r[3] = payload[k];
     }
-    int rc = o->plot && p->n_freq > 1 ? plot_psd(o->plot, base_labels[o->axis], rows, p->n_freq)
+    int rc = o->plot && p->n_freq > 1 ? plot_psd(o->plot, o, rows, p->n_freq)
                                       : MGI_EXIT_OK;
     if (!rc) {
         const mgi_rec_meta meta = { cmd, o->rec.path, &p->info, p, json_model, o };
@@ -253,7 +268,7 @@ static int write_oto(const options *o, const mgi_rec_psd *p, const double *base,
         { "ok", true }
     };
     static const size_t value_col[2] = { 3, 4 };
-    const char *const labels[2] = { base_labels[o->axis], "payload (predicted)" };
+    const char *const labels[2] = { base_label(o), payload_label(o) };
     mgi_rec_requirement req;
     int rc = mgi_rec_requirement_load(cmd, &o->rec, &req);
     if (rc)
