@@ -1,7 +1,10 @@
 /* Benchmark: the 6-DOF closed loop (prototype-9: 9 magnets, 18 sensor
  * channels) at 5 kHz, and the controller step alone, in both modes.
  *
- *   bench_six_closed_loop [SIM_SECONDS]
+ *   bench_six_closed_loop [SIM_SECONDS [CASE]]
+ *
+ * CASE (optional) runs one closed loop only, for callgrind: coupled,
+ * independent or noisy.
  *
  * Prints simulated seconds per CPU second and ns per controller step, one
  * "key value" line each (parsed by scripts/bench.d/50-six.sh).
@@ -10,6 +13,7 @@
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include "mgiso/six_sim.h"
@@ -104,6 +108,17 @@ int main(int argc, char **argv)
     double seconds = argc > 1 ? atof(argv[1]) : 60.0;
     if (!(seconds > 0)) {
         fprintf(stderr, "usage: bench_six_closed_loop [SIM_SECONDS > 0]\n");
+        return 2;
+    }
+    if (argc > 2) {
+        const char *c = argv[2];
+        if (!strcmp(c, "coupled"))
+            return closed_loop(MGI_CTRL_SIX_COUPLED, false, seconds);
+        if (!strcmp(c, "independent"))
+            return closed_loop(MGI_CTRL_SIX_INDEPENDENT, false, seconds);
+        if (!strcmp(c, "noisy"))
+            return closed_loop(MGI_CTRL_SIX_COUPLED, true, seconds);
+        fprintf(stderr, "bench_six_closed_loop: CASE '%s' is not coupled, independent or noisy\n", c);
         return 2;
     }
     int rc = closed_loop(MGI_CTRL_SIX_COUPLED, false, seconds) ||
