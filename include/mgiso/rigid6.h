@@ -59,6 +59,11 @@ typedef struct {
     double point[MGI_RIGID6_MAX_POINTS][3]; /* distinct body points */
     int mag_point[MGI_SIX_MAX_MAGNETS], site_point[MGI_SIX_MAX_SITES];
     double mag_c0[MGI_SIX_MAX_MAGNETS]; /* dir . pole face (base axes) */
+    /* Hot copies of the layout, contiguous for the derivative (the
+     * layout must not change after init). */
+    size_t n_mag;
+    double mag_dir[MGI_SIX_MAX_MAGNETS][3], mag_kappa[MGI_SIX_MAX_MAGNETS];
+    double mass_kg, inertia[3][3];
     double inv_inertia[3][3];
     double umb_k[6][6], umb_c[6][6]; /* on [dr; dtheta] in base axes */
     bool has_umbilical;

@@ -5,11 +5,14 @@
 #include <math.h>
 #include <string.h>
 
+/* The 3-vector helpers are written out, operands read into locals first:
+ * -O2 neither unrolls the loops nor assumes the output does not alias. */
 static inline void cross3(const double a[3], const double b[3], double o[3])
 {
-    o[0] = a[1] * b[2] - a[2] * b[1];
-    o[1] = a[2] * b[0] - a[0] * b[2];
-    o[2] = a[0] * b[1] - a[1] * b[0];
+    double a0 = a[0], a1 = a[1], a2 = a[2], b0 = b[0], b1 = b[1], b2 = b[2];
+    o[0] = a1 * b2 - a2 * b1;
+    o[1] = a2 * b0 - a0 * b2;
+    o[2] = a0 * b1 - a1 * b0;
 }
 
 static inline double dot3(const double a[3], const double b[3])
@@ -19,17 +22,23 @@ static inline double dot3(const double a[3], const double b[3])
 
 static inline void matvec(const double m[3][3], const double v[3], double o[3])
 {
-    for (int i = 0; i < 3; i++)
-        o[i] = m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2];
+    double v0 = v[0], v1 = v[1], v2 = v[2];
+    double o0 = m[0][0] * v0 + m[0][1] * v1 + m[0][2] * v2;
+    double o1 = m[1][0] * v0 + m[1][1] * v1 + m[1][2] * v2;
+    double o2 = m[2][0] * v0 + m[2][1] * v1 + m[2][2] * v2;
+    o[0] = o0, o[1] = o1, o[2] = o2;
 }
 
 static inline void mattvec(const double m[3][3], const double v[3], double o[3])
 {
-    for (int i = 0; i < 3; i++)
-        o[i] = m[0][i] * v[0] + m[1][i] * v[1] + m[2][i] * v[2];
+    double v0 = v[0], v1 = v[1], v2 = v[2];
+    double o0 = m[0][0] * v0 + m[1][0] * v1 + m[2][0] * v2;
+    double o1 = m[0][1] * v0 + m[1][1] * v1 + m[2][1] * v2;
+    double o2 = m[0][2] * v0 + m[1][2] * v1 + m[2][2] * v2;
+    o[0] = o0, o[1] = o1, o[2] = o2;
 }
 
-void mgi_quat_to_rot(const double q[4], double r[3][3])
+static inline void quat_to_rot(const double q[4], double r[3][3])
 {
     double w = q[0], x = q[1], y = q[2], z = q[3];
     r[0][0] = 1 - 2 * (y * y + z * z);
@@ -43,6 +52,11 @@ void mgi_quat_to_rot(const double q[4], double r[3][3])
     r[2][2] = 1 - 2 * (x * x + y * y);
 }
 
+void mgi_quat_to_rot(const double q[4], double r[3][3])
+{
+    quat_to_rot(q, r);
+}
+
 void mgi_rotvec_to_rot(const double v[3], double r[3][3])
 {
     double th = sqrt(dot3(v, v));
@@ -52,7 +66,7 @@ void mgi_rotvec_to_rot(const double v[3], double r[3][3])
         q[0] = cos(0.5 * th);
         q[1] = s * v[0], q[2] = s * v[1], q[3] = s * v[2];
     }
-    mgi_quat_to_rot(q, r);
+    quat_to_rot(q, r);
 }
 
 void mgi_rigid6_base_prepare(const mgi_six_base_motion *m, mgi_rigid6_base *b)
@@ -60,8 +74,13 @@ void mgi_rigid6_base_prepare(const mgi_six_base_motion *m, mgi_rigid6_base *b)
     memcpy(b->pos_m, m->pos_m, sizeof b->pos_m);
     memcpy(b->vel_m_s, m->vel_m_s, sizeof b->vel_m_s);
     memcpy(b->angvel_rad_s, m->angvel_rad_s, sizeof b->angvel_rad_s);
-    mgi_rotvec_to_rot(m->rot_rad, b->rot);
     b->level = m->rot_rad[0] == 0.0 && m->rot_rad[1] == 0.0 && m->rot_rad[2] == 0.0;
+    if (b->level) { /* what the rotation vector 0 gives, without the sqrt */
+        static const double eye[3][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+        memcpy(b->rot, eye, sizeof b->rot);
+    } else {
+        mgi_rotvec_to_rot(m->rot_rad, b->rot);
+    }
 }
 
 static mgi_status invert_inertia(const double in[3][3], double out[3][3], mgi_error *err)
@@ -116,7 +135,12 @@ mgi_status mgi_rigid6_init(mgi_rigid6 *p, const mgi_six_layout *l, const double 
         const mgi_six_magnet *m = &l->mag[j];
         p->mag_point[j] = point_index(p, m->pos_m);
         p->mag_c0[j] = dot3(m->dir, m->pos_m) + m->gap_m;
+        memcpy(p->mag_dir[j], m->dir, sizeof p->mag_dir[j]);
+        p->mag_kappa[j] = m->kappa_n_m2_per_a2;
     }
+    p->n_mag = l->n_magnets;
+    p->mass_kg = l->mass_kg;
+    memcpy(p->inertia, l->inertia_kg_m2, sizeof p->inertia);
     p->min_gap_m = 1e-5;
     return MGI_OK;
 }
@@ -141,31 +165,40 @@ void mgi_rigid6_state_nominal(const mgi_rigid6_base *b, mgi_rigid6_state *s)
 }
 
 /* The payload seen from the base: rotation, CG position (base axes) and
- * every distinct body point rotated into base axes. */
+ * every distinct body point rotated into base axes, as an arm from the CG
+ * and as a position from the base origin. */
 typedef struct {
-    double rot[3][3];  /* body to world */
-    double rrel[3][3]; /* body to base */
-    double r_b[3];     /* CG relative to the base origin, base axes */
+    double rot[3][3];         /* body to world */
+    double rrel_buf[3][3];    /* body to base, when the base is tilted */
+    const double (*rrel)[3];  /* body to base: rot itself on a level base */
+    double r_b[3];            /* CG relative to the base origin, base axes */
     double arm[MGI_RIGID6_MAX_POINTS][3];
+    double pt[MGI_RIGID6_MAX_POINTS][3]; /* r_b + arm */
 } pose_cache;
 
-static void pose_prepare(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
-                         pose_cache *c)
+static inline void pose_prepare(const mgi_rigid6 *p, const mgi_rigid6_state *s,
+                                const mgi_rigid6_base *b, pose_cache *c)
 {
-    mgi_quat_to_rot(s->q, c->rot);
+    quat_to_rot(s->q, c->rot);
     double dr[3] = { s->r[0] - b->pos_m[0], s->r[1] - b->pos_m[1], s->r[2] - b->pos_m[2] };
     if (b->level) { /* the common case of a translating base: Rb = I */
-        memcpy(c->rrel, c->rot, sizeof c->rrel);
+        c->rrel = (const double (*)[3])c->rot;
         memcpy(c->r_b, dr, sizeof c->r_b);
     } else {
         for (int i = 0; i < 3; i++) /* rrel = Rb^T R */
             for (int j = 0; j < 3; j++)
-                c->rrel[i][j] = b->rot[0][i] * c->rot[0][j] + b->rot[1][i] * c->rot[1][j] +
-                                b->rot[2][i] * c->rot[2][j];
+                c->rrel_buf[i][j] = b->rot[0][i] * c->rot[0][j] + b->rot[1][i] * c->rot[1][j] +
+                                    b->rot[2][i] * c->rot[2][j];
+        c->rrel = (const double (*)[3])c->rrel_buf;
         mattvec(b->rot, dr, c->r_b);
     }
-    for (size_t k = 0; k < p->n_points; k++)
-        matvec(c->rrel, p->point[k], c->arm[k]);
+    double rb0 = c->r_b[0], rb1 = c->r_b[1], rb2 = c->r_b[2];
+    for (size_t k = 0; k < p->n_points; k++) {
+        double a[3];
+        matvec(c->rrel, p->point[k], a);
+        c->arm[k][0] = a[0], c->arm[k][1] = a[1], c->arm[k][2] = a[2];
+        c->pt[k][0] = rb0 + a[0], c->pt[k][1] = rb1 + a[1], c->pt[k][2] = rb2 + a[2];
+    }
 }
 
 static inline void apply(const double f[3], const double arm[3], double force[3],
@@ -179,25 +212,24 @@ static inline void apply(const double f[3], const double arm[3], double force[3]
 
 static inline double gap_of(const mgi_rigid6 *p, const pose_cache *c, size_t j)
 {
-    const double *d = p->layout->mag[j].dir, *a = c->arm[p->mag_point[j]];
-    return p->mag_c0[j] - d[0] * (c->r_b[0] + a[0]) - d[1] * (c->r_b[1] + a[1]) -
-           d[2] * (c->r_b[2] + a[2]);
+    const double *d = p->mag_dir[j], *pt = c->pt[p->mag_point[j]];
+    return p->mag_c0[j] - d[0] * pt[0] - d[1] * pt[1] - d[2] * pt[2];
 }
 
-/* Force and torque (base axes) of the magnets. */
-static void magnet_forces(const mgi_rigid6 *p, const pose_cache *c, const double *cur,
-                          double force[3], double torque[3])
+/* Force and torque (base axes) of the magnets; kc2 = kappa i^2 per magnet
+ * (constant over a hold interval, so the caller forms it once). */
+static inline void magnet_forces(const mgi_rigid6 *p, const pose_cache *c, const double *kc2,
+                                 double force[3], double torque[3])
 {
-    const mgi_six_layout *l = p->layout;
     double fp[MGI_RIGID6_MAX_POINTS][3];
     for (size_t k = 0; k < p->n_points; k++) /* not the whole array: it is hot */
         fp[k][0] = fp[k][1] = fp[k][2] = 0.0;
-    for (size_t j = 0; j < l->n_magnets; j++) {
+    for (size_t j = 0; j < p->n_mag; j++) {
         double h = gap_of(p, c, j);
         h = h > p->min_gap_m ? h : p->min_gap_m;
-        double fm = l->mag[j].kappa_n_m2_per_a2 * cur[j] * cur[j] / (h * h);
+        double fm = kc2[j] / (h * h);
         double *f = fp[p->mag_point[j]];
-        const double *d = l->mag[j].dir;
+        const double *d = p->mag_dir[j];
         f[0] += fm * d[0], f[1] += fm * d[1], f[2] += fm * d[2];
     }
     for (size_t k = 0; k < p->n_points; k++)
@@ -235,9 +267,9 @@ static void stop_forces(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mg
     const mgi_six_layout *l = p->layout;
     double lim = 0.5 * l->stroke_m;
     for (size_t si = 0; si < l->n_sites; si++) {
-        const double *arm = c->arm[p->site_point[si]], *pos = l->site[si].pos_m;
-        double rel[3] = { c->r_b[0] + arm[0] - pos[0], c->r_b[1] + arm[1] - pos[1],
-                          c->r_b[2] + arm[2] - pos[2] };
+        const double *arm = c->arm[p->site_point[si]], *pt = c->pt[p->site_point[si]];
+        const double *pos = l->site[si].pos_m;
+        double rel[3] = { pt[0] - pos[0], pt[1] - pos[1], pt[2] - pos[2] };
         if (dot3(rel, rel) <= lim * lim) /* |axis . rel| <= |rel|: no contact */
             continue;
         double vrel[3];
@@ -281,14 +313,15 @@ static void umbilical(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_
     }
 }
 
-void mgi_rigid6_deriv(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
-                      const double *current_a, const double g[3], double *ds)
+/* The derivative with kc2 = kappa i^2 per magnet already formed. */
+static inline void deriv_kc2(const mgi_rigid6 *p, const mgi_rigid6_state *s,
+                             const mgi_rigid6_base *b, const double *kc2, const double g[3],
+                             double *ds)
 {
-    const mgi_six_layout *l = p->layout;
     pose_cache c;
     pose_prepare(p, s, b, &c);
     double fb[3] = { 0, 0, 0 }, tb[3] = { 0, 0, 0 }; /* base axes, about the CG */
-    magnet_forces(p, &c, current_a, fb, tb);
+    magnet_forces(p, &c, kc2, fb, tb);
     stop_forces(p, s, b, &c, fb, tb);
     if (p->has_umbilical)
         umbilical(p, s, b, &c, fb, tb);
@@ -299,7 +332,7 @@ void mgi_rigid6_deriv(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_
         matvec(b->rot, fb, fw);
     mattvec(c.rrel, tb, tbody); /* base to body */
     /* Euler's equations in the body frame. */
-    matvec(l->inertia_kg_m2, s->w, iw);
+    matvec(p->inertia, s->w, iw);
     cross3(s->w, iw, gyro);
     for (int k = 0; k < 3; k++)
         tbody[k] -= gyro[k];
@@ -310,34 +343,46 @@ void mgi_rigid6_deriv(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_
     ds[5] = 0.5 * (q[0] * w[1] + q[3] * w[0] - q[1] * w[2]);
     ds[6] = 0.5 * (q[0] * w[2] + q[1] * w[1] - q[2] * w[0]);
     for (int k = 0; k < 3; k++)
-        ds[7 + k] = fw[k] / l->mass_kg + g[k];
+        ds[7 + k] = fw[k] / p->mass_kg + g[k];
     matvec(p->inv_inertia, tbody, ds + 10);
 }
 
-static void axpy(const mgi_rigid6_state *s, const double *k, double h, mgi_rigid6_state *o)
+static void kappa_i2(const mgi_rigid6 *p, const double *current_a, double *kc2)
 {
-    const double *x = s->r; /* the struct is 13 contiguous doubles */
-    double *y = o->r;
-    for (int i = 0; i < 13; i++)
-        y[i] = x[i] + h * k[i];
+    for (size_t j = 0; j < p->n_mag; j++)
+        kc2[j] = p->mag_kappa[j] * current_a[j] * current_a[j];
+}
+
+void mgi_rigid6_deriv(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
+                      const double *current_a, const double g[3], double *ds)
+{
+    double kc2[MGI_SIX_MAX_MAGNETS];
+    kappa_i2(p, current_a, kc2);
+    deriv_kc2(p, s, b, kc2, g, ds);
 }
 
 void mgi_rigid6_rk4(const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_rigid6_base *b0,
                     const mgi_rigid6_base *bh, const mgi_rigid6_base *b1,
                     const double *current_a, const double g[3], double dt)
 {
-    double k1[13], k2[13], k3[13], k4[13];
-    mgi_rigid6_state t;
-    mgi_rigid6_deriv(p, s, b0, current_a, g, k1);
-    axpy(s, k1, 0.5 * dt, &t);
-    mgi_rigid6_deriv(p, &t, bh, current_a, g, k2);
-    axpy(s, k2, 0.5 * dt, &t);
-    mgi_rigid6_deriv(p, &t, bh, current_a, g, k3);
-    axpy(s, k3, dt, &t);
-    mgi_rigid6_deriv(p, &t, b1, current_a, g, k4);
+    /* Stage i at base[i], from s + step[i] k_(i-1); one call site, so the
+     * derivative inlines once. */
+    const mgi_rigid6_base *base[4] = { b0, bh, bh, b1 };
+    const double step[4] = { 0.0, 0.5 * dt, 0.5 * dt, dt };
+    double k[4][13], kc2[MGI_SIX_MAX_MAGNETS];
+    kappa_i2(p, current_a, kc2);
+    mgi_rigid6_state t = *s;
+    const double *x = s->r; /* the struct is 13 contiguous doubles */
+    double *tx = t.r;
+    for (int st = 0; st < 4; st++) {
+        if (st > 0)
+            for (int i = 0; i < 13; i++)
+                tx[i] = x[i] + step[st] * k[st - 1][i];
+        deriv_kc2(p, &t, base[st], kc2, g, k[st]);
+    }
     double *y = s->r;
     for (int i = 0; i < 13; i++)
-        y[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        y[i] += dt / 6.0 * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i]);
     double n = sqrt(s->q[0] * s->q[0] + s->q[1] * s->q[1] + s->q[2] * s->q[2] + s->q[3] * s->q[3]);
     for (int i = 0; i < 4; i++)
         s->q[i] /= n;
@@ -352,9 +397,8 @@ void mgi_rigid6_measure(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mg
     for (size_t j = 0; gap_m && j < l->n_magnets; j++)
         gap_m[j] = gap_of(p, &c, j);
     for (size_t si = 0; disp_m && si < l->n_sites; si++) {
-        const double *arm = c.arm[p->site_point[si]], *pos = l->site[si].pos_m;
-        double rel[3] = { c.r_b[0] + arm[0] - pos[0], c.r_b[1] + arm[1] - pos[1],
-                          c.r_b[2] + arm[2] - pos[2] };
+        const double *pt = c.pt[p->site_point[si]], *pos = l->site[si].pos_m;
+        double rel[3] = { pt[0] - pos[0], pt[1] - pos[1], pt[2] - pos[2] };
         for (int a = 0; a < 3; a++)
             disp_m[3 * si + (size_t)a] = dot3(l->site[si].axis[a], rel);
     }
