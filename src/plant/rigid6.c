@@ -366,23 +366,28 @@ void mgi_rigid6_rk4(const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_rigid6_b
                     const double *current_a, const double g[3], double dt)
 {
     /* Stage i at base[i], from s + step[i] k_(i-1); one call site, so the
-     * derivative inlines once. */
+     * derivative inlines once. The 13-element loops are unrolled: -O2
+     * would not, and their loop overhead is as large as their work. */
     const mgi_rigid6_base *base[4] = { b0, bh, bh, b1 };
     const double step[4] = { 0.0, 0.5 * dt, 0.5 * dt, dt };
     double k[4][13], kc2[MGI_SIX_MAX_MAGNETS];
     kappa_i2(p, current_a, kc2);
-    mgi_rigid6_state t = *s;
     const double *x = s->r; /* the struct is 13 contiguous doubles */
+    deriv_kc2(p, s, b0, kc2, g, k[0]);
+    mgi_rigid6_state t;
     double *tx = t.r;
-    for (int st = 0; st < 4; st++) {
-        if (st > 0)
-            for (int i = 0; i < 13; i++)
-                tx[i] = x[i] + step[st] * k[st - 1][i];
+    for (int st = 1; st < 4; st++) {
+        double hs = step[st];
+        const double *kp = k[st - 1];
+#pragma GCC unroll 13
+        for (int i = 0; i < 13; i++)
+            tx[i] = x[i] + hs * kp[i];
         deriv_kc2(p, &t, base[st], kc2, g, k[st]);
     }
-    double *y = s->r;
+    double *y = s->r, h6 = dt / 6.0;
+#pragma GCC unroll 13
     for (int i = 0; i < 13; i++)
-        y[i] += dt / 6.0 * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i]);
+        y[i] += h6 * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i]);
     double n = sqrt(s->q[0] * s->q[0] + s->q[1] * s->q[1] + s->q[2] * s->q[2] + s->q[3] * s->q[3]);
     for (int i = 0; i < 4; i++)
         s->q[i] /= n;
