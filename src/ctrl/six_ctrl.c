@@ -159,10 +159,15 @@ static void step_coupled(mgi_ctrl_six *s, bool have_pa, mgi_ctrl_six_out *out)
         acc[k] -= payload_feedback(s, k, have_pa);
         out->pose_est[k] = q[k];
     }
+    /* The 6-long loops are unrolled and the wrench kept in a local: -O2
+     * does neither, and out may alias s for all it knows. */
+    mgi_real wr[6];
     for (int i = 0; i < 6; i++) {
         mgi_real w = 0;
+#pragma GCC unroll 6
         for (int k = 0; k < 6; k++)
             w += s->mass6[i][k] * acc[k];
+        wr[i] = w;
         out->wrench[i] = w;
     }
     /* Gaps for the inversion at the middle of the hold interval: the
@@ -173,8 +178,9 @@ static void step_coupled(mgi_ctrl_six *s, bool have_pa, mgi_ctrl_six_out *out)
         qm[k] = q[k] + s->half_t * s->qd[k];
     for (size_t j = 0; j < p->n_mag; j++) {
         mgi_real fj = 0, dh = 0;
+#pragma GCC unroll 6
         for (int k = 0; k < 6; k++) {
-            fj += s->bpinv[j][k] * out->wrench[k];
+            fj += s->bpinv[j][k] * wr[k];
             dh += s->bcol[j][k] * qm[k];
         }
         out->force_n[j] = fj;

@@ -148,15 +148,21 @@ void mgi_six_accel_truth(const mgi_six_layout *l, const mgi_six_base_motion *m,
     double fw[3], fb[3], ab[3];
     for (int i = 0; i < 3; i++)
         fw[i] = m->acc_m_s2[i] - g[i];
-    for (int i = 0; i < 3; i++) {
-        fb[i] = b->rot[0][i] * fw[0] + b->rot[1][i] * fw[1] + b->rot[2][i] * fw[2];
-        ab[i] = b->rot[0][i] * m->angacc_rad_s2[0] + b->rot[1][i] * m->angacc_rad_s2[1] +
-                b->rot[2][i] * m->angacc_rad_s2[2];
+    if (b->level) { /* Rb = I: the products by 0 and 1 change nothing */
+        for (int i = 0; i < 3; i++)
+            fb[i] = fw[i], ab[i] = m->angacc_rad_s2[i];
+    } else {
+        for (int i = 0; i < 3; i++) {
+            fb[i] = b->rot[0][i] * fw[0] + b->rot[1][i] * fw[1] + b->rot[2][i] * fw[2];
+            ab[i] = b->rot[0][i] * m->angacc_rad_s2[0] + b->rot[1][i] * m->angacc_rad_s2[1] +
+                    b->rot[2][i] * m->angacc_rad_s2[2];
+        }
     }
     for (size_t s = 0; s < l->n_sites; s++) {
         const double *p = l->site[s].pos_m;
         double a[3] = { fb[0] + ab[1] * p[2] - ab[2] * p[1], fb[1] + ab[2] * p[0] - ab[0] * p[2],
                         fb[2] + ab[0] * p[1] - ab[1] * p[0] };
+#pragma GCC unroll 3
         for (int ax = 0; ax < 3; ax++) {
             const double *e = l->site[s].axis[ax];
             acc[3 * s + (size_t)ax] = e[0] * a[0] + e[1] * a[1] + e[2] * a[2];
@@ -164,19 +170,24 @@ void mgi_six_accel_truth(const mgi_six_layout *l, const mgi_six_base_motion *m,
     }
 }
 
+/* Contact bookkeeping per site axis; the running maxima are kept in
+ * locals (the stores into the summary would otherwise be redone per
+ * channel: the compiler cannot tell they do not alias disp). */
 static void track_contacts(run_ctx *r, const double *disp, mgi_six_summary *sum, double t)
 {
     const mgi_six_layout *l = &r->sc->layout;
-    double lim = 0.5 * l->stroke_m;
-    bool any = false;
-    for (size_t c = 0; c < 3 * l->n_sites; c++) {
+    double lim = 0.5 * l->stroke_m, max_pen = sum->max_penetration_m;
+    double max_rel = sum->max_rel_disp_m;
+    bool any = false, lifted = r->lifted;
+    size_t nch = 3 * l->n_sites;
+    for (size_t c = 0; c < nch; c++) {
         double d = disp[c], pen = fabs(d) - lim;
         bool now = pen > 0.0;
         any |= now;
-        sum->max_penetration_m = maxd(sum->max_penetration_m, pen);
+        max_pen = maxd(max_pen, pen);
         if (now && !r->in_contact[c]) {
             sum->contact_events++;
-            if (r->lifted)
+            if (lifted)
                 sum->touchdowns_after_liftoff++;
             double up = -(l->site[c / 3].axis[c % 3][0] * r->g[0] +
                           l->site[c / 3].axis[c % 3][1] * r->g[1] +
@@ -185,10 +196,12 @@ static void track_contacts(run_ctx *r, const double *disp, mgi_six_summary *sum,
                 sum->upper_stop_contacts++;
         }
         r->in_contact[c] = now;
-        if (r->lifted)
-            sum->max_rel_disp_m = maxd(sum->max_rel_disp_m, fabs(d));
+        if (lifted)
+            max_rel = maxd(max_rel, fabs(d));
     }
-    if (!r->lifted && !any) {
+    sum->max_penetration_m = max_pen;
+    sum->max_rel_disp_m = max_rel;
+    if (!lifted && !any) {
         r->lifted = true;
         sum->liftoff_time_s = t;
     }
@@ -198,7 +211,8 @@ static void gap_stats(run_ctx *r, mgi_six_summary *sum, double t)
 {
     const mgi_six_layout *l = &r->sc->layout;
     double tol = 0.05 * 0.5 * l->stroke_m, worst = 0.0;
-    for (size_t j = 0; j < l->n_magnets; j++)
+    size_t nm = l->n_magnets;
+    for (size_t j = 0; j < nm; j++)
         worst = maxd(worst, fabs(r->smp.gap_m[j] - l->mag[j].gap_m));
     if (worst > tol || !r->lifted)
         sum->settle_time_s = NAN;
@@ -221,11 +235,13 @@ static void record(run_ctx *r, const double *v_old, const double *w_old, const d
         s->base_acc[3 + k] = r->m0.angacc_rad_s2[k];
     }
     mgi_rigid6_measure(&r->plant, &r->x, &r->b0, s->gap_m, disp); /* disp: for the next step */
-    s->n_mag = r->sc->layout.n_magnets;
-    for (size_t j = 0; j < s->n_mag; j++) {
-        s->current_a[j] = r->cur[j];
-        double h = maxd(s->gap_m[j], r->plant.min_gap_m);
-        s->force_n[j] = r->sc->layout.mag[j].kappa_n_m2_per_a2 * r->cur[j] * r->cur[j] / (h * h);
+    size_t nm = r->plant.n_mag;
+    double hmin = r->plant.min_gap_m;
+    s->n_mag = nm;
+    for (size_t j = 0; j < nm; j++) {
+        double i = r->cur[j], h = maxd(s->gap_m[j], hmin);
+        s->current_a[j] = i;
+        s->force_n[j] = r->plant.mag_kappa[j] * i * i / (h * h);
     }
 }
 
@@ -317,12 +333,12 @@ static void control(run_ctx *r, double *disp)
     }
     mgi_ctrl_six_step_pa(&r->ctrl, gin, ain, pa, &r->out);
     r->smp.flags = r->out.flags;
-    for (size_t j = 0; j < nm; j++) {
-        double i = (double)r->out.current_a[j];
-        if (sc->compute_delay)
-            r->cur[j] = r->cur_next[j], r->cur_next[j] = i;
-        else
-            r->cur[j] = i;
+    if (sc->compute_delay) {
+        for (size_t j = 0; j < nm; j++)
+            r->cur[j] = r->cur_next[j], r->cur_next[j] = (double)r->out.current_a[j];
+    } else {
+        for (size_t j = 0; j < nm; j++)
+            r->cur[j] = (double)r->out.current_a[j];
     }
 }
 
@@ -380,6 +396,7 @@ mgi_status mgi_six_run(const mgi_six_scenario *sc, size_t decimate, mgi_six_samp
         goto done;
     double dt = 1.0 / (double)sc->ctrl.rate_hz, h = dt / sc->substeps;
     long n = lround(sc->duration_s / dt);
+    size_t nm = sc->layout.n_magnets;
     double disp[MGI_SIX_MAX_CHANNELS];
     r->lifted = !sc->start_on_stops;
     if (r->lifted)
@@ -402,8 +419,10 @@ mgi_status mgi_six_run(const mgi_six_scenario *sc, size_t decimate, mgi_six_samp
         double qn = sqrt(r->x.q[0] * r->x.q[0] + r->x.q[1] * r->x.q[1] + r->x.q[2] * r->x.q[2] +
                          r->x.q[3] * r->x.q[3]);
         sum->max_quat_norm_error = maxd(sum->max_quat_norm_error, fabs(qn - 1.0));
-        for (size_t j = 0; j < sc->layout.n_magnets; j++)
-            sum->max_current_a = maxd(sum->max_current_a, r->cur[j]);
+        double imax = sum->max_current_a;
+        for (size_t j = 0; j < nm; j++)
+            imax = maxd(imax, r->cur[j]);
+        sum->max_current_a = imax;
         if (r->out.flags & MGI_CTRL_SIX_FAULT_INPUT)
             sum->faults++;
         if (!isfinite(r->x.r[0] + r->x.r[1] + r->x.r[2] + r->x.q[0])) {
