@@ -144,14 +144,16 @@ static mgi_real payload_feedback(const mgi_ctrl_six *s, int k, bool have)
 static void step_coupled(mgi_ctrl_six *s, bool have_pa, mgi_ctrl_six_out *out)
 {
     const mgi_ctrl_six_params *p = &s->p;
-    mgi_real q[6], f[6], acc[6];
-    for (int k = 0; k < 6; k++) {
-        mgi_real qa = 0, fa = 0;
-        for (size_t c = 0; c < p->n_ch; c++) {
-            qa += s->cpinv[k][c] * s->y_good[c];
-            fa += s->cpinv[k][c] * s->acc_good[c];
+    /* q = C+ y, f = C+ a, channel by channel with the twelve sums in
+     * registers (each sum still runs over the channels in order). */
+    mgi_real q[6] = { 0, 0, 0, 0, 0, 0 }, f[6] = { 0, 0, 0, 0, 0, 0 }, acc[6];
+    for (size_t c = 0; c < p->n_ch; c++) {
+        mgi_real y = s->y_good[c], a = s->acc_good[c];
+#pragma GCC unroll 6
+        for (int k = 0; k < 6; k++) {
+            q[k] += s->cpinv[k][c] * y;
+            f[k] += s->cpinv[k][c] * a;
         }
-        q[k] = qa, f[k] = fa;
     }
     for (int k = 0; k < 6; k++) {
         mgi_real g = k < 3 ? p->gravity_m_s2[k] : 0;
