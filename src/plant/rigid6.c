@@ -261,35 +261,48 @@ static void site_rate(const mgi_rigid6_state *s, const mgi_rigid6_base *b, const
     mattvec(b->rot, dv, out);
 }
 
-static void stop_forces(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
-                        const pose_cache *c, double force[3], double torque[3])
+/* The stops of site si, whose point is off its centre by rel (base
+ * axes). Kept out of line: it is rarely needed and its register demand
+ * would otherwise spill the hot derivative. */
+__attribute__((noinline)) static void site_stops(const mgi_rigid6 *p, const mgi_rigid6_state *s,
+                                                 const mgi_rigid6_base *b, const pose_cache *c,
+                                                 size_t si, const double rel[3], double force[3],
+                                                 double torque[3])
+{
+    const mgi_six_layout *l = p->layout;
+    const double *arm = c->arm[p->site_point[si]], *pos = l->site[si].pos_m;
+    double lim = 0.5 * l->stroke_m, vrel[3];
+    bool have_rate = false;
+    for (int a = 0; a < 3; a++) {
+        const double *e = l->site[si].axis[a];
+        double d = dot3(e, rel);
+        if (fabs(d) <= lim)
+            continue;
+        if (!have_rate)
+            site_rate(s, b, c, arm, pos, vrel), have_rate = true;
+        double push = stop_push(l, d, dot3(e, vrel)), sg = d > 0 ? -push : push;
+        double f[3] = { sg * e[0], sg * e[1], sg * e[2] };
+        apply(f, arm, force, torque);
+    }
+}
+
+static inline void stop_forces(const mgi_rigid6 *p, const mgi_rigid6_state *s,
+                               const mgi_rigid6_base *b, const pose_cache *c, double force[3],
+                               double torque[3])
 {
     const mgi_six_layout *l = p->layout;
     double lim = 0.5 * l->stroke_m;
     for (size_t si = 0; si < l->n_sites; si++) {
-        const double *arm = c->arm[p->site_point[si]], *pt = c->pt[p->site_point[si]];
-        const double *pos = l->site[si].pos_m;
+        const double *pt = c->pt[p->site_point[si]], *pos = l->site[si].pos_m;
         double rel[3] = { pt[0] - pos[0], pt[1] - pos[1], pt[2] - pos[2] };
-        if (dot3(rel, rel) <= lim * lim) /* |axis . rel| <= |rel|: no contact */
-            continue;
-        double vrel[3];
-        bool have_rate = false;
-        for (int a = 0; a < 3; a++) {
-            const double *e = l->site[si].axis[a];
-            double d = dot3(e, rel);
-            if (fabs(d) <= lim)
-                continue;
-            if (!have_rate)
-                site_rate(s, b, c, arm, pos, vrel), have_rate = true;
-            double push = stop_push(l, d, dot3(e, vrel)), sg = d > 0 ? -push : push;
-            double f[3] = { sg * e[0], sg * e[1], sg * e[2] };
-            apply(f, arm, force, torque);
-        }
+        if (dot3(rel, rel) > lim * lim) /* else |axis . rel| <= |rel|: no contact */
+            site_stops(p, s, b, c, si, rel, force, torque);
     }
 }
 
-/* Umbilical on the relative pose [dr; dtheta] (base axes). */
-static void umbilical(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
+/* Umbilical on the relative pose [dr; dtheta] (base axes); out of line
+ * for the same reason as site_stops. */
+__attribute__((noinline)) static void umbilical(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
                       const pose_cache *c, double force[3], double torque[3])
 {
     double e[6], de[6], dv[3], w_w[3], dw[3];
