@@ -85,10 +85,15 @@ void mgi_six_summary_text(FILE *f, const char *scenario, const mgi_six_scenario 
             s->max_current_a, 1e6 * s->max_gap_error_m, s->faults);
     fprintf(f, "  %-3s %14s %14s %10s   (last half; g or rad/s^2)\n", "dof", "base_rms",
             "payload_rms", "atten_dB");
-    for (int k = 0; k < 6; k++)
-        fprintf(f, "  %-3s %14.4g %14.4g %10.1f\n", mgi_six_dof_names[k],
-                edge_unit(k, s->base_rms[k]), edge_unit(k, s->payload_rms[k]),
-                mgi_six_attenuation_db(s, k));
+    for (int k = 0; k < 6; k++) {
+        fprintf(f, "  %-3s %14.4g %14.4g ", mgi_six_dof_names[k], edge_unit(k, s->base_rms[k]),
+                edge_unit(k, s->payload_rms[k]));
+        double db = mgi_six_attenuation_db(s, k);
+        if (isnan(db)) /* no base motion on this DOF: as the 1-DOF summary says */
+            fprintf(f, "%10s\n", "n/a");
+        else
+            fprintf(f, "%10.1f\n", db);
+    }
 }
 
 void mgi_six_csv_header(FILE *f, size_t n_mag)
