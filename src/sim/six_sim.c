@@ -105,8 +105,10 @@ typedef struct {
     mgi_ctrl_six_out out;
     mgi_six_sample smp;
     double cur[MGI_SIX_MAX_MAGNETS], cur_next[MGI_SIX_MAX_MAGNETS];
-    mgi_six_base_motion m0, m1;
-    mgi_rigid6_base b0, bh, b1;
+    /* The base at the start and the end of the step, swapped (not copied)
+     * as the step advances; bh at the middle. */
+    mgi_six_base_motion mm[2], *m0, *m1;
+    mgi_rigid6_base bb[2], *b0, *b1, bh;
     bool in_contact[MGI_SIX_MAX_CHANNELS];
     double g[3];
     /* summary accumulators */
@@ -231,10 +233,10 @@ static void record(run_ctx *r, const double *v_old, const double *w_old, const d
     for (int k = 0; k < 3; k++) {
         s->payload_acc[k] = (r->x.v[k] - v_old[k]) / dt;
         s->payload_acc[3 + k] = (w_new[k] - w_old[k]) / dt;
-        s->base_acc[k] = r->m0.acc_m_s2[k];
-        s->base_acc[3 + k] = r->m0.angacc_rad_s2[k];
+        s->base_acc[k] = r->m0->acc_m_s2[k];
+        s->base_acc[3 + k] = r->m0->angacc_rad_s2[k];
     }
-    mgi_rigid6_measure(&r->plant, &r->x, &r->b0, s->gap_m, disp); /* disp: for the next step */
+    mgi_rigid6_measure(&r->plant, &r->x, r->b0, s->gap_m, disp); /* disp: for the next step */
     size_t nm = r->plant.n_mag;
     double hmin = r->plant.min_gap_m;
     s->n_mag = nm;
@@ -250,8 +252,8 @@ static void record_pose(run_ctx *r)
 {
     mgi_rigid6_pose(&r->x, r->smp.payload);
     for (int k = 0; k < 3; k++) {
-        r->smp.base[k] = r->m0.pos_m[k];
-        r->smp.base[3 + k] = r->m0.rot_rad[k];
+        r->smp.base[k] = r->m0->pos_m[k];
+        r->smp.base[3 + k] = r->m0->rot_rad[k];
     }
 }
 
@@ -267,14 +269,16 @@ static void world_angvel(const mgi_rigid6_state *x, double ww[3])
 static void advance_plant(run_ctx *r, double h)
 {
     for (int k = 0; k < r->sc->substeps; k++) {
-        mgi_six_env_eval(&r->env, 1, &r->m1);
-        mgi_rigid6_base_prepare(&r->m1, &r->bh);
-        mgi_six_env_eval(&r->env, 2, &r->m1);
-        mgi_rigid6_base_prepare(&r->m1, &r->b1);
-        mgi_rigid6_rk4(&r->plant, &r->x, &r->b0, &r->bh, &r->b1, r->cur, r->g, h);
+        mgi_six_env_eval(&r->env, 1, r->m1); /* the middle, only for bh */
+        mgi_rigid6_base_prepare(r->m1, &r->bh);
+        mgi_six_env_eval(&r->env, 2, r->m1);
+        mgi_rigid6_base_prepare(r->m1, r->b1);
+        mgi_rigid6_rk4(&r->plant, &r->x, r->b0, &r->bh, r->b1, r->cur, r->g, h);
         mgi_six_env_advance(&r->env);
-        r->m0 = r->m1;
-        r->b0 = r->b1;
+        mgi_six_base_motion *m = r->m0;
+        mgi_rigid6_base *b = r->b0;
+        r->m0 = r->m1, r->m1 = m;
+        r->b0 = r->b1, r->b1 = b;
     }
 }
 
@@ -285,7 +289,7 @@ static void payload_accel_truth(run_ctx *r, double *out)
 {
     const mgi_six_layout *l = &r->sc->layout;
     double ds[13], rot[3][3], w[3], al[3];
-    mgi_rigid6_deriv(&r->plant, &r->x, &r->b0, r->cur, r->g, ds);
+    mgi_rigid6_deriv(&r->plant, &r->x, r->b0, r->cur, r->g, ds);
     mgi_quat_to_rot(r->x.q, rot);
     for (int i = 0; i < 3; i++) {
         w[i] = rot[i][0] * r->x.w[0] + rot[i][1] * r->x.w[1] + rot[i][2] * r->x.w[2];
@@ -318,7 +322,7 @@ static void control(run_ctx *r, double *disp)
     size_t nch = 3 * sc->layout.n_sites, nm = sc->layout.n_magnets;
     double acc[MGI_SIX_MAX_CHANNELS], yg[MGI_SIX_MAX_CHANNELS], ya[MGI_SIX_MAX_CHANNELS];
     mgi_real gin[MGI_SIX_MAX_CHANNELS], ain[MGI_SIX_MAX_CHANNELS];
-    mgi_six_accel_truth(&sc->layout, &r->m0, &r->b0, r->g, acc);
+    mgi_six_accel_truth(&sc->layout, r->m0, r->b0, r->g, acc);
     mgi_six_sensors_sample(&r->sens, disp, acc, yg, ya);
     for (size_t c = 0; c < nch; c++)
         gin[c] = (mgi_real)yg[c], ain[c] = (mgi_real)ya[c];
@@ -369,14 +373,16 @@ static mgi_status setup(run_ctx *r, const mgi_six_scenario *sc, mgi_error *err)
     if (st)
         return st;
     r->sc = sc;
+    r->m0 = &r->mm[0], r->m1 = &r->mm[1];
+    r->b0 = &r->bb[0], r->b1 = &r->bb[1];
     if ((st = mgi_rigid6_init(&r->plant, &sc->layout, sc->umb_k, sc->umb_c, err)))
         return st;
     double dt = 1.0 / (double)sc->ctrl.rate_hz;
     mgi_six_env_start(&r->env, &sc->env, dt / sc->substeps);
-    mgi_six_env_eval(&r->env, 0, &r->m0);
-    mgi_rigid6_base_prepare(&r->m0, &r->b0);
+    mgi_six_env_eval(&r->env, 0, r->m0);
+    mgi_rigid6_base_prepare(r->m0, r->b0);
     mgi_six_gravity_at(&sc->env.gravity, 0.0, r->g);
-    mgi_six_start_state(sc, &r->env, &r->b0, r->g, &r->x);
+    mgi_six_start_state(sc, &r->env, r->b0, r->g, &r->x);
     mgi_ctrl_six_params p = sc->ctrl;
     mgi_six_ctrl_geometry(&sc->layout, &p);
     mgi_ctrl_six_init(&r->ctrl, &p); /* checked above */
@@ -403,7 +409,7 @@ mgi_status mgi_six_run(const mgi_six_scenario *sc, size_t decimate, mgi_six_samp
         sum->liftoff_time_s = 0.0;
     double w_old[3], w_new[3];
     world_angvel(&r->x, w_new);
-    mgi_rigid6_site_disp(&r->plant, &r->x, &r->b0, disp);
+    mgi_rigid6_site_disp(&r->plant, &r->x, r->b0, disp);
     for (long i = 0; i < n; i++) {
         double t = (double)i * dt, v_old[3];
         mgi_six_gravity_at(&sc->env.gravity, t, r->g);
