@@ -71,6 +71,19 @@ typedef struct {
 } mgi_rigid6;
 
 
+/* The payload seen from the base at one state: rotation, CG position
+ * (base axes) and every distinct body point rotated into base axes, as an
+ * arm from the CG and as a position from the base origin. It refers to
+ * itself (rrel): fill it in place, do not copy it. */
+typedef struct {
+    double rot[3][3];        /* body to world */
+    double rrel_buf[3][3];   /* body to base, when the base is tilted */
+    const double (*rrel)[3]; /* body to base: rot itself on a level base */
+    double r_b[3];           /* CG relative to the base origin, base axes */
+    double arm[MGI_RIGID6_MAX_POINTS][3];
+    double pt[MGI_RIGID6_MAX_POINTS][3]; /* r_b + arm */
+} mgi_rigid6_pose_cache;
+
 /* umb_k, umb_c: 6x6 row-major, or NULL for none. Inertia must be
  * symmetric positive definite. */
 mgi_status mgi_rigid6_init(mgi_rigid6 *p, const mgi_six_layout *l, const double *umb_k,
@@ -103,6 +116,20 @@ void mgi_rigid6_site_disp(const mgi_rigid6 *p, const mgi_rigid6_state *s,
 /* Both of the above from one pose evaluation (either output may be NULL). */
 void mgi_rigid6_measure(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
                         double *gap_m, double *disp_m);
+
+/* The same, also leaving the pose of s at b in c: a driver that
+ * measures after each step hands c to the next step's first RK4 stage,
+ * which evaluates the plant at that same state and base. */
+void mgi_rigid6_measure_cached(const mgi_rigid6 *p, const mgi_rigid6_state *s,
+                               const mgi_rigid6_base *b, mgi_rigid6_pose_cache *c, double *gap_m,
+                               double *disp_m);
+
+/* mgi_rigid6_rk4 with c0 the pose of s at b0 (from
+ * mgi_rigid6_measure_cached, s unchanged since): bitwise the same step. */
+void mgi_rigid6_rk4_cached(const mgi_rigid6 *p, mgi_rigid6_state *s,
+                           const mgi_rigid6_pose_cache *c0, const mgi_rigid6_base *b0,
+                           const mgi_rigid6_base *bh, const mgi_rigid6_base *b1,
+                           const double *current_a, const double gravity_m_s2[3], double dt);
 
 /* Payload pose as 6 DOF: CG position and the rotation vector of q. */
 void mgi_rigid6_pose(const mgi_rigid6_state *s, double dof[6]);

@@ -164,17 +164,7 @@ void mgi_rigid6_state_nominal(const mgi_rigid6_base *b, mgi_rigid6_state *s)
     mattvec(m, b->angvel_rad_s, s->w); /* body = base axes at the nominal pose */
 }
 
-/* The payload seen from the base: rotation, CG position (base axes) and
- * every distinct body point rotated into base axes, as an arm from the CG
- * and as a position from the base origin. */
-typedef struct {
-    double rot[3][3];         /* body to world */
-    double rrel_buf[3][3];    /* body to base, when the base is tilted */
-    const double (*rrel)[3];  /* body to base: rot itself on a level base */
-    double r_b[3];            /* CG relative to the base origin, base axes */
-    double arm[MGI_RIGID6_MAX_POINTS][3];
-    double pt[MGI_RIGID6_MAX_POINTS][3]; /* r_b + arm */
-} pose_cache;
+typedef mgi_rigid6_pose_cache pose_cache;
 
 static inline void pose_prepare(const mgi_rigid6 *p, const mgi_rigid6_state *s,
                                 const mgi_rigid6_base *b, pose_cache *c)
@@ -328,22 +318,20 @@ __attribute__((noinline)) static void umbilical(const mgi_rigid6 *p, const mgi_r
 
 /* The derivative with kc2 = kappa i^2 per magnet already formed. */
 static inline void deriv_kc2(const mgi_rigid6 *p, const mgi_rigid6_state *s,
-                             const mgi_rigid6_base *b, const double *kc2, const double g[3],
-                             double *ds)
+                             const mgi_rigid6_base *b, const pose_cache *c, const double *kc2,
+                             const double g[3], double *ds)
 {
-    pose_cache c;
-    pose_prepare(p, s, b, &c);
     double fb[3] = { 0, 0, 0 }, tb[3] = { 0, 0, 0 }; /* base axes, about the CG */
-    magnet_forces(p, &c, kc2, fb, tb);
-    stop_forces(p, s, b, &c, fb, tb);
+    magnet_forces(p, c, kc2, fb, tb);
+    stop_forces(p, s, b, c, fb, tb);
     if (p->has_umbilical)
-        umbilical(p, s, b, &c, fb, tb);
+        umbilical(p, s, b, c, fb, tb);
     double fw[3], tbody[3], iw[3], gyro[3];
     if (b->level)
         memcpy(fw, fb, sizeof fw);
     else
         matvec(b->rot, fb, fw);
-    mattvec(c.rrel, tb, tbody); /* base to body */
+    mattvec(c->rrel, tb, tbody); /* base to body */
     /* Euler's equations in the body frame. */
     matvec(p->inertia, s->w, iw);
     cross3(s->w, iw, gyro);
@@ -370,13 +358,25 @@ void mgi_rigid6_deriv(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_
                       const double *current_a, const double g[3], double *ds)
 {
     double kc2[MGI_SIX_MAX_MAGNETS];
+    pose_cache c;
     kappa_i2(p, current_a, kc2);
-    deriv_kc2(p, s, b, kc2, g, ds);
+    pose_prepare(p, s, b, &c);
+    deriv_kc2(p, s, b, &c, kc2, g, ds);
 }
 
 void mgi_rigid6_rk4(const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_rigid6_base *b0,
                     const mgi_rigid6_base *bh, const mgi_rigid6_base *b1,
                     const double *current_a, const double g[3], double dt)
+{
+    pose_cache c0;
+    pose_prepare(p, s, b0, &c0);
+    mgi_rigid6_rk4_cached(p, s, &c0, b0, bh, b1, current_a, g, dt);
+}
+
+void mgi_rigid6_rk4_cached(const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_rigid6_pose_cache *c0,
+                           const mgi_rigid6_base *b0, const mgi_rigid6_base *bh,
+                           const mgi_rigid6_base *b1, const double *current_a, const double g[3],
+                           double dt)
 {
     /* Stage i at base[i], from s + step[i] k_(i-1); one call site, so the
      * derivative inlines once. The 13-element loops are unrolled: -O2
@@ -386,8 +386,9 @@ void mgi_rigid6_rk4(const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_rigid6_b
     double k[4][13], kc2[MGI_SIX_MAX_MAGNETS];
     kappa_i2(p, current_a, kc2);
     const double *x = s->r; /* the struct is 13 contiguous doubles */
-    deriv_kc2(p, s, b0, kc2, g, k[0]);
+    deriv_kc2(p, s, b0, c0, kc2, g, k[0]);
     mgi_rigid6_state t;
+    pose_cache c;
     double *tx = t.r;
     for (int st = 1; st < 4; st++) {
         double hs = step[st];
@@ -395,7 +396,8 @@ void mgi_rigid6_rk4(const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_rigid6_b
 #pragma GCC unroll 13
         for (int i = 0; i < 13; i++)
             tx[i] = x[i] + hs * kp[i];
-        deriv_kc2(p, &t, base[st], kc2, g, k[st]);
+        pose_prepare(p, &t, base[st], &c);
+        deriv_kc2(p, &t, base[st], &c, kc2, g, k[st]);
     }
     double *y = s->r, h6 = dt / 6.0;
 #pragma GCC unroll 13
@@ -409,13 +411,20 @@ void mgi_rigid6_rk4(const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_rigid6_b
 void mgi_rigid6_measure(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
                         double *gap_m, double *disp_m)
 {
-    const mgi_six_layout *l = p->layout;
     pose_cache c;
-    pose_prepare(p, s, b, &c);
+    mgi_rigid6_measure_cached(p, s, b, &c, gap_m, disp_m);
+}
+
+void mgi_rigid6_measure_cached(const mgi_rigid6 *p, const mgi_rigid6_state *s,
+                               const mgi_rigid6_base *b, mgi_rigid6_pose_cache *c, double *gap_m,
+                               double *disp_m)
+{
+    const mgi_six_layout *l = p->layout;
+    pose_prepare(p, s, b, c);
     for (size_t j = 0; gap_m && j < l->n_magnets; j++)
-        gap_m[j] = gap_of(p, &c, j);
+        gap_m[j] = gap_of(p, c, j);
     for (size_t si = 0; disp_m && si < l->n_sites; si++) {
-        const double *pt = c.pt[p->site_point[si]], *pos = l->site[si].pos_m;
+        const double *pt = c->pt[p->site_point[si]], *pos = l->site[si].pos_m;
         double rel[3] = { pt[0] - pos[0], pt[1] - pos[1], pt[2] - pos[2] };
         for (int a = 0; a < 3; a++)
             disp_m[3 * si + (size_t)a] = dot3(l->site[si].axis[a], rel);

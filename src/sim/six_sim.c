@@ -109,6 +109,7 @@ typedef struct {
      * as the step advances; bh at the middle. */
     mgi_six_base_motion mm[2], *m0, *m1;
     mgi_rigid6_base bb[2], *b0, *b1, bh;
+    mgi_rigid6_pose_cache pose; /* of x at b0, for the step's first stage */
     bool in_contact[MGI_SIX_MAX_CHANNELS];
     double g[3];
     /* summary accumulators */
@@ -224,9 +225,10 @@ static void gap_stats(run_ctx *r, mgi_six_summary *sum, double t)
         sum->max_gap_error_m = maxd(sum->max_gap_error_m, worst);
 }
 
-/* What the summary needs every step: gaps, forces, accelerations. */
+/* What the summary needs every step: forces, accelerations (the gaps
+ * are measured already). */
 static void record(run_ctx *r, const double *v_old, const double *w_old, const double *w_new,
-                   double dt, double t, double *disp)
+                   double dt, double t)
 {
     mgi_six_sample *s = &r->smp;
     s->t_s = t;
@@ -236,7 +238,6 @@ static void record(run_ctx *r, const double *v_old, const double *w_old, const d
         s->base_acc[k] = r->m0->acc_m_s2[k];
         s->base_acc[3 + k] = r->m0->angacc_rad_s2[k];
     }
-    mgi_rigid6_measure(&r->plant, &r->x, r->b0, s->gap_m, disp); /* disp: for the next step */
     size_t nm = r->plant.n_mag;
     double hmin = r->plant.min_gap_m;
     s->n_mag = nm;
@@ -257,12 +258,15 @@ static void record_pose(run_ctx *r)
     }
 }
 
-static void world_angvel(const mgi_rigid6_state *x, double ww[3])
+/* The payload's world angular velocity and its gaps and site
+ * displacements (disp: for the next step), all from one pose, which the
+ * next step's first RK4 stage reuses. */
+static void measure(run_ctx *r, double *gap_m, double *disp, double ww[3])
 {
-    double rot[3][3];
-    mgi_quat_to_rot(x->q, rot);
+    mgi_rigid6_measure_cached(&r->plant, &r->x, r->b0, &r->pose, gap_m, disp);
+    const double (*rot)[3] = r->pose.rot;
     for (int i = 0; i < 3; i++)
-        ww[i] = rot[i][0] * x->w[0] + rot[i][1] * x->w[1] + rot[i][2] * x->w[2];
+        ww[i] = rot[i][0] * r->x.w[0] + rot[i][1] * r->x.w[1] + rot[i][2] * r->x.w[2];
 }
 
 /* The plant over one controller period, substeps RK4 steps. */
@@ -273,7 +277,11 @@ static void advance_plant(run_ctx *r, double h)
         mgi_rigid6_base_prepare(r->m1, &r->bh);
         mgi_six_env_eval(&r->env, 2, r->m1);
         mgi_rigid6_base_prepare(r->m1, r->b1);
-        mgi_rigid6_rk4(&r->plant, &r->x, r->b0, &r->bh, r->b1, r->cur, r->g, h);
+        if (k == 0) /* the pose of x at b0 is at hand */
+            mgi_rigid6_rk4_cached(&r->plant, &r->x, &r->pose, r->b0, &r->bh, r->b1, r->cur, r->g,
+                                  h);
+        else
+            mgi_rigid6_rk4(&r->plant, &r->x, r->b0, &r->bh, r->b1, r->cur, r->g, h);
         mgi_six_env_advance(&r->env);
         mgi_six_base_motion *m = r->m0;
         mgi_rigid6_base *b = r->b0;
@@ -408,8 +416,7 @@ mgi_status mgi_six_run(const mgi_six_scenario *sc, size_t decimate, mgi_six_samp
     if (r->lifted)
         sum->liftoff_time_s = 0.0;
     double w_old[3], w_new[3];
-    world_angvel(&r->x, w_new);
-    mgi_rigid6_site_disp(&r->plant, &r->x, r->b0, disp);
+    measure(r, NULL, disp, w_new);
     for (long i = 0; i < n; i++) {
         double t = (double)i * dt, v_old[3];
         mgi_six_gravity_at(&sc->env.gravity, t, r->g);
@@ -418,8 +425,8 @@ mgi_status mgi_six_run(const mgi_six_scenario *sc, size_t decimate, mgi_six_samp
         memcpy(v_old, r->x.v, sizeof v_old);
         memcpy(w_old, w_new, sizeof w_old);
         advance_plant(r, h);
-        world_angvel(&r->x, w_new);
-        record(r, v_old, w_old, w_new, dt, t + dt, disp);
+        measure(r, r->smp.gap_m, disp, w_new);
+        record(r, v_old, w_old, w_new, dt, t + dt);
         gap_stats(r, sum, t + dt);
         rms_accumulate(r, t + dt);
         double qn = sqrt(r->x.q[0] * r->x.q[0] + r->x.q[1] * r->x.q[1] + r->x.q[2] * r->x.q[2] +
