@@ -76,10 +76,14 @@ void mgi_six_summary_text(FILE *f, const char *scenario, const mgi_six_scenario 
             sc->layout.n_magnets, 6 * sc->layout.n_sites, s->rate_hz, s->duration_s);
     if (isnan(s->liftoff_time_s))
         fprintf(f, "  never lifted off the stops\n");
-    else
-        fprintf(f, "  lift-off %.3f s, settled %.3f s, touchdowns after lift-off %ld, "
-                   "upper-stop contacts %ld\n", s->liftoff_time_s, s->settle_time_s,
+    else {
+        char settled[32] = "never settled";
+        if (!isnan(s->settle_time_s))
+            snprintf(settled, sizeof settled, "settled %.3f s", s->settle_time_s);
+        fprintf(f, "  lift-off %.3f s, %s, touchdowns after lift-off %ld, "
+                   "upper-stop contacts %ld\n", s->liftoff_time_s, settled,
                 s->touchdowns_after_liftoff, s->upper_stop_contacts);
+    }
     fprintf(f, "  stroke used %.3f of %.3f mm, max current %.3f A, gap error (last 10%%) %.3g um, "
                "faults %ld\n", 1e3 * s->max_rel_disp_m, 1e3 * s->stroke_limit_m,
             s->max_current_a, 1e6 * s->max_gap_error_m, s->faults);
