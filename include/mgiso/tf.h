@@ -50,8 +50,9 @@ void mgi_tf_eval_jw_many(const mgi_tf *tf, const double *w_rad_s, size_t n, doub
 
 /* Magnitude and phase over a grid of n angular frequencies (ascending).
  * Phase in degrees, unwrapped along the grid (no jump exceeds 180 deg),
- * anchored so that the first point lies in (-180, 180]. Either output may
- * be NULL. */
+ * anchored so that the first point lies in (-180, 180]. A pole exactly on
+ * the grid gives an infinite magnitude and the midpoint phase (the limit of
+ * vanishing damping), never a NaN. Either output may be NULL. */
 void mgi_tf_freqresp(const mgi_tf *tf, const double *w_rad_s, size_t n,
                      double *mag, double *phase_deg);
 

@@ -195,10 +195,19 @@ void mgi_tf_freqresp(const mgi_tf *tf, const double *w, size_t n, double *mag,
         if (k % MGI_TF_BLOCK == 0)
             mgi_tf_eval_jw_many(tf, w + k, n - k < MGI_TF_BLOCK ? n - k : MGI_TF_BLOCK, hb);
         const double complex h = hb[k % MGI_TF_BLOCK];
+        /* A pole exactly on the grid (an undamped resonance): the magnitude
+         * is infinite and the phase is the midpoint of its 180-degree step,
+         * the limit of vanishing damping; never a NaN. */
+        const bool on_pole = !isfinite(creal(h)) || !isfinite(cimag(h));
         if (mag)
-            mag[k] = cabs(h);
+            mag[k] = on_pole ? INFINITY : cabs(h);
         if (!phase_deg)
             continue;
+        if (on_pole) {
+            prev = (k > 0 ? prev : 0.0) - 90.0;
+            phase_deg[k] = prev;
+            continue;
+        }
         const double p = carg(h) * (180.0 / MGI_PI);
         if (k > 0) {
             double d = p + offset - prev;

@@ -141,6 +141,20 @@ static void test_inertial_acceleration(void **state)
             mgi_model_params p = params(2.0, 0.0, betas[d], 3.0);
             check_case(&cases[c], &p);
         }
+    /* A grid point exactly on the undamped resonance: infinite, never NaN,
+     * and the phase half-way through its 180-degree step. */
+    {
+        mgi_model_params q = params(1.0, 0.0, 0.0, 1.0);
+        mgi_tf tf;
+        mgi_model_tf(MGI_MODEL_INERTIAL_ACCELERATION, MGI_QTY_TRANSMISSIBILITY, &q, &tf, NULL);
+        double w[3] = { PI, 2 * PI, 4 * PI }, mag[3], ph[3];
+        mgi_tf_freqresp(&tf, w, 3, mag, ph);
+        assert_true(isinf(mag[1]) && mag[1] > 0);
+        assert_close(ph[0], 0.0, 0, 1e-12);
+        assert_close(ph[1], -90.0, 0, 1e-12);
+        assert_close(ph[2], -180.0, 0, 1e-12);
+        assert_close(mag[2], 1.0 / 3.0, 1e-12, 0);
+    }
     /* zeta is not a parameter of this model: it must not leak in. */
     mgi_model_params p = params(2.0, 0.5, 1.0, 3.0);
     mgi_tf tf;
