@@ -102,6 +102,12 @@ int mgi_plant_axis_deriv(double t, const double *y, double *dydt, void *params);
 typedef int (*mgi_plant_axis_fn)(double t, const double *y, double *dydt, void *params);
 mgi_plant_axis_fn mgi_plant_axis_function(const mgi_plant_axis *pl);
 
+/* One classical RK4 step of h from t, in place, for a plant with no
+ * states beyond x and x' (dim 2; else MGI_EINVAL): the same arithmetic as
+ * mgi_sim_rk4 on mgi_plant_axis_function, with the derivative inlined and
+ * the state-free terms evaluated once per time. 0, or MGI_ENUMERIC (y
+ * untouched) if a stage's x'' is not finite. */
+int mgi_plant_axis_rk4_minimal(const mgi_plant_axis *pl, double t, double h, double *y);
 /* Coil currents now (states, or the clipped held commands). */
 void mgi_plant_axis_currents(const mgi_plant_axis *pl, const double *y, double *i_a);
 /* Inertial payload acceleration x'' + a_b at (t, y), and a_b itself. */

@@ -140,36 +140,56 @@ void mgi_plant_axis_currents(const mgi_plant_axis *pl, const double *y, double *
     currents(pl, y, i);
 }
 
-/* x'' at (t, y) and the excitation behind it. */
-__attribute__((always_inline)) static inline double accel(const mgi_plant_axis *pl, double t,
-                                                           const double *y, double *ab)
+/* Base acceleration and direct force at t: the grid table when t is on it,
+ * else the callback (which may refill the table), else none. */
+__attribute__((always_inline)) static inline void excitation(const mgi_plant_axis *pl, double t,
+                                                              double *ab, double *fd)
 {
-    const mgi_plant_axis_params *p = &pl->p;
-    double fd = 0.0, i[MGI_PLANT_MAX_COILS];
     const mgi_plant_grid *g = pl->grid;
     const double kf = g ? t * g->inv_dt : -1.0;
     const int64_t k = (int64_t)(kf + 0.5) - (g ? g->k0 : 0);
     const double off = kf - (double)(k + (g ? g->k0 : 0));
     *ab = 0.0;
+    *fd = 0.0;
     if (g && k >= 0 && k < g->n && off < 1e-6 && off > -1e-6) {
         *ab = g->a[k];
-        fd = g->f[k];
+        *fd = g->f[k];
     } else if (pl->excite) {
-        pl->excite(pl->excite_ctx, t, ab, &fd);
+        pl->excite(pl->excite_ctx, t, ab, fd);
     }
+}
+
+/* The state-free part of x'' at t: excitation and weight, per kg. */
+static inline double ext_accel(const mgi_plant_axis *pl, double t, double *ab)
+{
+    double fd;
+    excitation(pl, t, ab, &fd);
+    return (fd - pl->weight_n) * pl->inv_mass - *ab;
+}
+
+/* x'' from the state-free terms e = ext + act and the state. Grouped so
+ * that e leaves the state's dependency chain: RK4's four stages are
+ * latency-bound, not throughput-bound. */
+__attribute__((always_inline)) static inline double state_accel(const mgi_plant_axis *pl,
+                                                                 double e, double x, double xd)
+{
+    const double passive = pl->k_over_m * x + pl->c_over_m * xd;
+    const double free_accel = e - passive;
+    if (!(fabs(x) > pl->p.stop.stroke_m)) /* off the stops: adding 0 would still cost latency */
+        return free_accel;
+    return free_accel + mgi_stop_force_n(&pl->p.stop, x, xd) * pl->inv_mass;
+}
+
+/* x'' at (t, y) and the excitation behind it. */
+__attribute__((always_inline)) static inline double accel(const mgi_plant_axis *pl, double t,
+                                                           const double *y, double *ab)
+{
+    double i[MGI_PLANT_MAX_COILS];
+    const double ext = ext_accel(pl, t, ab);
     currents(pl, y, i);
     const double x = y[0], xd = y[1];
-    /* Grouped so that the terms that do not depend on the state (the
-     * Lorentz force, the excitation) leave the state's dependency chain:
-     * RK4's four stages are latency-bound, not throughput-bound. */
-    const double ext = (fd - pl->weight_n) * pl->inv_mass - *ab;
-    const double act = mgi_plant_actuator_force_n(&p->act, i, x) * pl->inv_mass;
-    const double passive = pl->k_over_m * x + pl->c_over_m * xd;
-    const double free_accel = (ext + act) - passive;
-    const double ax = x < 0.0 ? -x : x;
-    if (!(ax > p->stop.stroke_m)) /* off the stops: adding 0 would still cost latency */
-        return free_accel;
-    return free_accel + mgi_stop_force_n(&p->stop, x, xd) * pl->inv_mass;
+    const double act = mgi_plant_actuator_force_n(&pl->p.act, i, x) * pl->inv_mass;
+    return state_accel(pl, ext + act, x, xd);
 }
 
 /* The common case of no state beyond x, x' (ideal amplifier and sensors). */
@@ -179,6 +199,80 @@ static int deriv_minimal(double t, const double *y, double *dy, void *params)
     dy[0] = y[1];
     dy[1] = accel(params, t, y, &ab);
     return dy[1] == dy[1] && dy[1] - dy[1] == 0.0 ? 0 : MGI_ENUMERIC;
+}
+
+/* Actuator term of x'' at displacement x for the held currents i. */
+__attribute__((always_inline)) static inline double act_accel(const mgi_plant_axis *pl,
+                                                               const double *i, double x)
+{
+    return mgi_plant_actuator_force_n(&pl->p.act, i, x) * pl->inv_mass;
+}
+
+/* The state-free x'' terms at t, t + h/2 and t + h. When t is on the grid
+ * and the grid's step is h/2 with all three points in the table, they are
+ * read straight from it (the per-time lookup would find the same three
+ * entries); otherwise each time is looked up, in order (a lookup may
+ * refill the table). */
+static inline void ext_accel3(const mgi_plant_axis *pl, double t, double h, double e[3])
+{
+    const mgi_plant_grid *g = pl->grid;
+    double ab;
+    if (g) {
+        const double kf = t * g->inv_dt, steps = 0.5 * h * g->inv_dt;
+        const int64_t k = (int64_t)(kf + 0.5) - g->k0;
+        const double off = kf - (double)(k + g->k0);
+        if (k >= 0 && k + 2 < g->n && off < 1e-6 && off > -1e-6 && steps > 1.0 - 1e-9 &&
+            steps < 1.0 + 1e-9) {
+            for (int j = 0; j < 3; j++)
+                e[j] = (g->f[k + j] - pl->weight_n) * pl->inv_mass - g->a[k + j];
+            return;
+        }
+    }
+    e[0] = ext_accel(pl, t, &ab);
+    e[1] = ext_accel(pl, t + 0.5 * h, &ab);
+    e[2] = ext_accel(pl, t + h, &ab);
+}
+
+/* The RK4 step of sim_stepper.c's two-state path with deriv_minimal
+ * inlined, in the same operation order (bit-identical). What does not
+ * depend on the state is evaluated once per time, not per stage: the
+ * excitation at t + h/2 serves stages 2 and 3; a Lorentz force (held
+ * currents, no x dependence) serves all four. `lorentz` is a constant at
+ * each call, so each kind gets its own branch-free body. */
+__attribute__((always_inline)) static inline int rk4_minimal(const mgi_plant_axis *pl, double t,
+                                                              double h, double *y,
+                                                              const bool lorentz)
+{
+    double i[MGI_PLANT_MAX_COILS], e[3];
+    for (unsigned k = 0; k < pl->n_coils; k++) /* ideal amplifier: the clipped commands */
+        i[k] = mgi_plant_actuator_clip(&pl->p.act, pl->u[k]);
+    const double h2 = 0.5 * h, x = y[0], v = y[1];
+    const double act = lorentz ? pl->p.act.gain_n_per_a * i[0] * pl->inv_mass : 0.0;
+    ext_accel3(pl, t, h, e);
+    const double a1 = state_accel(pl, e[0] + (lorentz ? act : act_accel(pl, i, x)), x, v);
+    const double x2 = x + h2 * v, v2 = v + h2 * a1;
+    const double a2 = state_accel(pl, e[1] + (lorentz ? act : act_accel(pl, i, x2)), x2, v2);
+    const double x3 = x + h2 * v2, v3 = v + h2 * a2;
+    const double a3 = state_accel(pl, e[1] + (lorentz ? act : act_accel(pl, i, x3)), x3, v3);
+    const double x4 = x + h * v3, v4 = v + h * a3;
+    const double a4 = state_accel(pl, e[2] + (lorentz ? act : act_accel(pl, i, x4)), x4, v4);
+    /* a - a is 0 for a finite a, NaN otherwise: one test for the four
+     * stages' checks of deriv_minimal. */
+    if (!((a1 - a1) + (a2 - a2) + (a3 - a3) + (a4 - a4) == 0.0))
+        return MGI_ENUMERIC;
+    const double s0 = v + 2.0 * v2 + 2.0 * v3, s1 = a1 + 2.0 * a2 + 2.0 * a3;
+    y[0] = x + h / 6.0 * (s0 + v4);
+    y[1] = v + h / 6.0 * (s1 + a4);
+    return 0;
+}
+
+int mgi_plant_axis_rk4_minimal(const mgi_plant_axis *pl, double t, double h, double *y)
+{
+    if (pl->dim != 2)
+        return MGI_EINVAL;
+    if (pl->p.act.kind == MGI_PLANT_LORENTZ)
+        return rk4_minimal(pl, t, h, y, true);
+    return rk4_minimal(pl, t, h, y, false);
 }
 
 mgi_plant_axis_fn mgi_plant_axis_function(const mgi_plant_axis *pl)

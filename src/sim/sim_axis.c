@@ -125,6 +125,24 @@ static int after_substep(void *ctx, double t, const double *y)
     return 0;
 }
 
+/* RK4 for the two-state plant, fused with its derivative (same numbers as
+ * mgi_sim_rk4, a quarter of the work). */
+static size_t rk4_minimal_work(size_t dim)
+{
+    (void)dim;
+    return 1;
+}
+
+static int rk4_minimal_apply(double *work, const mgi_sim_system *sys, double t, double h,
+                             double *y)
+{
+    (void)work;
+    return mgi_plant_axis_rk4_minimal(sys->params, t, h, y);
+}
+
+static const mgi_sim_stepper_type rk4_minimal = { "rk4", 4, rk4_minimal_work,
+                                                  rk4_minimal_apply };
+
 static mgi_status init_ctrl(mgi_axis_sim *s, mgi_error *err)
 {
     mgi_axis_ctrl_params cp = s->setup->ctrl;
@@ -162,7 +180,8 @@ mgi_status mgi_axis_sim_init(mgi_axis_sim *s, const mgi_axis_setup *setup, mgi_e
     const mgi_sim_driver_config dc = { ss->rate_hz, ss->substeps, ss->delay, s->plant.n_coils,
                                        s->u };
     s->plant.grid = &s->grid;
-    if ((st = mgi_sim_driver_alloc(&s->drv, &sys, mgi_sim_rk4, &loop, &dc, s->y0, err))) {
+    const mgi_sim_stepper_type *rk4 = s->plant.dim == 2 ? &rk4_minimal : mgi_sim_rk4;
+    if ((st = mgi_sim_driver_alloc(&s->drv, &sys, rk4, &loop, &dc, s->y0, err))) {
         mgi_axis_sim_free(s);
         return st;
     }
