@@ -61,6 +61,8 @@ typedef struct {
     mgi_real f_bias_n;         /* single, LINEAR: kappa i_b^2 / h0^2 */
     mgi_real max_step_a;       /* slew limit per step (INFINITY if none) */
     mgi_real current_a[MGI_ACT_MAX_COILS]; /* last output (slew reference) */
+    mgi_real inv_gain;         /* Lorentz: 1 / gain_n_per_a (added after first
+                                * publication) */
 } mgi_actuator;
 
 typedef struct {

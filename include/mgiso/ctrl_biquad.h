@@ -41,8 +41,32 @@ void mgi_biquad_reset(mgi_biquad *f);
 /* Sets the state to the steady state for a constant input x (no start-up
  * transient); x is also the last good sample. Non-finite x resets to 0. */
 void mgi_biquad_reset_to(mgi_biquad *f, mgi_real x);
-/* One sample. */
-mgi_real mgi_biquad_step(mgi_biquad *f, mgi_real x);
+/* Zeroes the state after it went non-finite and counts it (the step's
+ * rare path, out of line). */
+void mgi_biquad_recover(mgi_biquad *f);
+/* One sample. Inline: the controller runs several per step. */
+static inline mgi_real mgi_biquad_step(mgi_biquad *f, mgi_real x)
+{
+    f->fault = !mgi_ctrl_finite(x);
+    if (f->fault) {
+        x = f->last_x;
+        if (f->fault_count < UINT32_MAX)
+            f->fault_count++;
+    } else {
+        f->last_x = x;
+    }
+    const mgi_biquad_coeffs *c = &f->c;
+    mgi_real y = c->b0 * x + f->s1;
+    f->s1 = c->b1 * x - c->a1 * y + f->s2;
+    f->s2 = c->b2 * x - c->a2 * y;
+    /* Overflow (never with a stable design and bounded input) must not
+     * poison every later sample. */
+    if (!mgi_ctrl_finite(y) || !mgi_ctrl_finite(f->s1) || !mgi_ctrl_finite(f->s2)) {
+        mgi_biquad_recover(f);
+        return MGI_R(0.0);
+    }
+    return y;
+}
 /* H(z = 1). */
 mgi_real mgi_biquad_dc_gain(const mgi_biquad_coeffs *c);
 

@@ -90,6 +90,8 @@ typedef struct {
     mgi_real last_rel, last_base, last_payload; /* last good inputs */
     int clamp_dir;            /* own clamp of the previous step */
     bool primed;              /* the derivative filter has seen a sample */
+    uint32_t resets_seen;     /* filters' state_resets total after the last step
+                               * (added after first publication) */
 } mgi_axis_law;
 
 /* fs 5 kHz, all gains 0, ff 1, deriv fs/10, leak 0.01 Hz, no DC block, no

@@ -32,7 +32,44 @@ typedef struct {
 mgi_ctrl_status mgi_sensor_init(mgi_sensor *s, mgi_real initial, mgi_real min, mgi_real max,
                                 uint32_t stuck_limit);
 void mgi_sensor_reset(mgi_sensor *s);
-/* Returns the accepted value; s->flags says what happened. */
-mgi_real mgi_sensor_step(mgi_sensor *s, mgi_real raw);
+static inline bool mgi_sensor_in_range(const mgi_sensor *s, mgi_real x)
+{
+    return !(s->min < s->max) || (x >= s->min && x <= s->max);
+}
+
+/* Bitwise-equal repeats: a live ADC always has a least-significant bit of
+ * noise, a dead one does not. */
+static inline void mgi_sensor_track_stuck(mgi_sensor *s, mgi_real raw)
+{
+    if (s->stuck_limit == 0)
+        return;
+    if (raw == s->last_raw) {
+        if (s->same_count < UINT32_MAX)
+            s->same_count++;
+    } else {
+        s->same_count = 0;
+    }
+    s->last_raw = raw;
+    if (s->same_count + 1 >= s->stuck_limit)
+        s->flags |= MGI_SENSOR_STUCK;
+}
+
+/* Returns the accepted value; s->flags says what happened. Inline: it
+ * runs for every channel of every step. */
+static inline mgi_real mgi_sensor_step(mgi_sensor *s, mgi_real raw)
+{
+    s->flags = 0;
+    if (!mgi_ctrl_finite(raw)) {
+        s->flags = MGI_SENSOR_NANINF;
+        return s->last_good;
+    }
+    mgi_sensor_track_stuck(s, raw);
+    if (!mgi_sensor_in_range(s, raw)) {
+        s->flags |= MGI_SENSOR_RANGE;
+        return s->last_good;
+    }
+    s->last_good = raw;
+    return raw;
+}
 
 #endif

@@ -27,6 +27,14 @@ mgi_ctrl_status mgi_velocity_est_init(mgi_velocity_est *s, mgi_real leak_hz,
                                       mgi_real dcblock_hz, mgi_real fs_hz);
 void mgi_velocity_est_reset(mgi_velocity_est *s);
 /* One accelerometer sample (m/s^2) in, velocity estimate (m/s) out. */
-mgi_real mgi_velocity_est_step(mgi_velocity_est *s, mgi_real accel_mps2);
+static inline mgi_real mgi_velocity_est_step(mgi_velocity_est *s, mgi_real accel_mps2)
+{
+    mgi_real a = accel_mps2;
+    if (s->use_dcblock)
+        a = mgi_biquad_step(&s->dcblock, a);
+    mgi_real v = mgi_biquad_step(&s->leak, a);
+    s->fault = s->use_dcblock ? s->dcblock.fault : s->leak.fault;
+    return v;
+}
 
 #endif

@@ -10,7 +10,7 @@ static void raw_currents(const mgi_actuator *a, mgi_real f, mgi_real x, mgi_real
     i[1] = MGI_R(0.0);
     switch (p->kind) {
     case MGI_ACT_LORENTZ:
-        i[0] = f / p->gain_n_per_a;
+        i[0] = f * a->inv_gain;
         return;
     case MGI_ACT_MAGNET_PAIR:
         if (p->mode == MGI_ACT_EXACT) {
@@ -59,10 +59,12 @@ static int limit_coil(mgi_actuator *a, unsigned k, mgi_real want, mgi_real lo, m
     mgi_real got = mgi_clamp(want, lo, hi);
     if (got != want)
         *flags |= MGI_FAULT_CURRENT_SAT;
-    mgi_real prev = a->current_a[k], d = a->max_step_a;
-    mgi_real slewed = mgi_clamp(got, prev - d, prev + d);
-    if (slewed != got)
-        *flags |= MGI_FAULT_SLEW;
+    mgi_real prev = a->current_a[k], d = a->max_step_a, slewed = got;
+    if (d != (mgi_real)INFINITY) { /* no slew limit: one test */
+        slewed = mgi_clamp(got, prev - d, prev + d);
+        if (slewed != got)
+            *flags |= MGI_FAULT_SLEW;
+    }
     a->current_a[k] = slewed;
     int dir = slewed < want ? 1 : (slewed > want ? -1 : 0);
     return k == 0 ? dir : -dir;
@@ -80,11 +82,29 @@ static mgi_real clamp_x(const mgi_actuator *a, mgi_real x, uint32_t *flags)
     return xc;
 }
 
+/* The voice coil: no gap, one bipolar coil. */
+static void lorentz_step(mgi_actuator *a, mgi_real force_n, mgi_actuator_out *out)
+{
+    uint32_t flags = 0;
+    const mgi_real max = a->p.current_max_a;
+    const int dir = limit_coil(a, 0, force_n * a->inv_gain, -max, max, &flags);
+    out->n_coils = 1u;
+    out->current_a[0] = a->current_a[0];
+    out->current_a[1] = MGI_R(0.0);
+    out->force_n = a->p.gain_n_per_a * a->current_a[0];
+    out->sat_dir = dir;
+    out->flags = flags;
+}
+
 void mgi_actuator_step(mgi_actuator *a, mgi_real force_n, mgi_real x_m, mgi_actuator_out *out)
 {
     if (!mgi_ctrl_finite(force_n) || !mgi_ctrl_finite(x_m)) {
         force_n = MGI_R(0.0);
         x_m = MGI_R(0.0);
+    }
+    if (a->p.kind == MGI_ACT_LORENTZ) {
+        lorentz_step(a, force_n, out);
+        return;
     }
     uint32_t flags = 0;
     mgi_real x = clamp_x(a, x_m, &flags), want[2];

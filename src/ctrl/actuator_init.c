@@ -78,6 +78,7 @@ static void derive(mgi_actuator *a)
     a->pair.gap0_m = p->gap0_m;
     a->k_i_n_per_a = MGI_R(0.0);
     a->f_bias_n = MGI_R(0.0);
+    a->inv_gain = p->kind == MGI_ACT_LORENTZ ? MGI_R(1.0) / p->gain_n_per_a : MGI_R(0.0);
     if (p->kind == MGI_ACT_MAGNET_PAIR) {
         a->k_i_n_per_a = mgi_ctrl_pair_current_gain(&a->pair);
     } else if (p->kind == MGI_ACT_MAGNET_SINGLE) {

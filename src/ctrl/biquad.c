@@ -7,6 +7,13 @@ static void zero_state(mgi_biquad *f)
     f->s2 = MGI_R(0.0);
 }
 
+void mgi_biquad_recover(mgi_biquad *f)
+{
+    zero_state(f);
+    if (f->state_resets < UINT32_MAX)
+        f->state_resets++;
+}
+
 void mgi_biquad_reset(mgi_biquad *f)
 {
     zero_state(f);
@@ -33,29 +40,4 @@ void mgi_biquad_reset_to(mgi_biquad *f, mgi_real x)
     f->s2 = c->b2 * x - c->a2 * y;
     f->s1 = c->b1 * x - c->a1 * y + f->s2;
     f->last_x = x;
-}
-
-mgi_real mgi_biquad_step(mgi_biquad *f, mgi_real x)
-{
-    f->fault = !mgi_ctrl_finite(x);
-    if (f->fault) {
-        x = f->last_x;
-        if (f->fault_count < UINT32_MAX)
-            f->fault_count++;
-    } else {
-        f->last_x = x;
-    }
-    const mgi_biquad_coeffs *c = &f->c;
-    mgi_real y = c->b0 * x + f->s1;
-    f->s1 = c->b1 * x - c->a1 * y + f->s2;
-    f->s2 = c->b2 * x - c->a2 * y;
-    /* Overflow (never with a stable design and bounded input) must not
-     * poison every later sample. */
-    if (!mgi_ctrl_finite(y) || !mgi_ctrl_finite(f->s1) || !mgi_ctrl_finite(f->s2)) {
-        zero_state(f);
-        if (f->state_resets < UINT32_MAX)
-            f->state_resets++;
-        return MGI_R(0.0);
-    }
-    return y;
 }

@@ -16,6 +16,7 @@ void mgi_axis_law_reset(mgi_axis_law *s)
     s->last_payload = MGI_R(0.0);
     s->clamp_dir = 0;
     s->primed = false;
+    s->resets_seen = 0;
 }
 
 /* An input the law uses: non-finite -> last good value and the fault bit. */
@@ -60,7 +61,7 @@ static mgi_real finish(mgi_axis_law *s, mgi_real u, uint32_t *flags)
 void mgi_axis_law_step(mgi_axis_law *s, const mgi_axis_law_in *in, mgi_axis_law_out *out)
 {
     const mgi_axis_gains *g = &s->p.gains;
-    uint32_t flags = 0, resets = state_resets(s);
+    uint32_t flags = 0;
     mgi_real r = take(s->use_rel, in->rel_m, &s->last_rel, MGI_FAULT_GAP_NANINF, &flags);
     mgi_real ab = take(s->use_base, in->base_accel_mps2, &s->last_base,
                        MGI_FAULT_BASE_NANINF, &flags);
@@ -74,7 +75,8 @@ void mgi_axis_law_step(mgi_axis_law *s, const mgi_axis_law_in *in, mgi_axis_law_
     out->payload_vel_mps =
         s->use_payload ? mgi_velocity_est_step(&s->payload_vel, ap) : MGI_R(0.0);
     out->p_n = -g->k_n_per_m * r;
-    out->d_n = -g->c_ns_per_m * mgi_biquad_step(&s->deriv, r);
+    /* Unused, r is 0 and so is the primed filter's output: skip it. */
+    out->d_n = -g->c_ns_per_m * (s->use_rel ? mgi_biquad_step(&s->deriv, r) : MGI_R(0.0));
     if (s->use_base)
         out->ff_n = -g->ff_gain * g->c_ns_per_m * mgi_biquad_step(&s->ff_lp, out->base_vel_mps);
     else
@@ -89,7 +91,11 @@ void mgi_axis_law_step(mgi_axis_law *s, const mgi_axis_law_in *in, mgi_axis_law_
     }
     mgi_real u = out->p_n + out->d_n + out->i_n + out->ff_n + out->payload_n;
     out->force_n = finish(s, u, &flags);
-    if (state_resets(s) != resets)
+    /* A filter that recovered this step raised its counter since the last
+     * step's total (one sum a step, not two). */
+    const uint32_t resets = state_resets(s);
+    if (resets != s->resets_seen)
         flags |= MGI_FAULT_STATE_RESET;
+    s->resets_seen = resets;
     out->flags = flags;
 }
