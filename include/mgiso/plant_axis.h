@@ -109,7 +109,13 @@ mgi_plant_axis_fn mgi_plant_axis_function(const mgi_plant_axis *pl);
  * untouched) if a stage's x'' is not finite. */
 int mgi_plant_axis_rk4_minimal(const mgi_plant_axis *pl, double t, double h, double *y);
 /* Coil currents now (states, or the clipped held commands). */
-void mgi_plant_axis_currents(const mgi_plant_axis *pl, const double *y, double *i_a);
+static inline void mgi_plant_axis_currents(const mgi_plant_axis *pl, const double *y,
+                                           double *i_a)
+{
+    for (unsigned k = 0; k < pl->n_coils; k++)
+        i_a[k] = pl->i_cur != MGI_PLANT_ABSENT ? y[pl->i_cur + k]
+                                               : mgi_plant_actuator_clip(&pl->p.act, pl->u[k]);
+}
 /* Inertial payload acceleration x'' + a_b at (t, y), and a_b itself. */
 double mgi_plant_axis_payload_accel(const mgi_plant_axis *pl, double t, const double *y,
                                     double *base_accel_m_s2);
@@ -121,6 +127,11 @@ void mgi_plant_axis_read(mgi_plant_axis *pl, double t, const double *y,
 void mgi_plant_axis_read_at(mgi_plant_axis *pl, double t, const double *y,
                             double payload_accel_m_s2, double base_accel_m_s2,
                             mgi_plant_axis_reading *out);
+/* Both at once, in one call: the sensors at (t, y) into *out; returns the
+ * payload's inertial acceleration and sets *base_accel_m_s2 (what a
+ * closed-loop simulation records beside the readings). */
+double mgi_plant_axis_sample(mgi_plant_axis *pl, double t, const double *y,
+                             mgi_plant_axis_reading *out, double *base_accel_m_s2);
 /* After each plant step: contact bookkeeping. */
 void mgi_plant_axis_observe(mgi_plant_axis *pl, const double *y);
 

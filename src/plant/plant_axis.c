@@ -130,14 +130,7 @@ void mgi_plant_axis_initial(const mgi_plant_axis *pl, double *y0)
 
 static inline void currents(const mgi_plant_axis *pl, const double *y, double *i)
 {
-    for (unsigned k = 0; k < pl->n_coils; k++)
-        i[k] = pl->i_cur != MGI_PLANT_ABSENT ? y[pl->i_cur + k]
-                                             : mgi_plant_actuator_clip(&pl->p.act, pl->u[k]);
-}
-
-void mgi_plant_axis_currents(const mgi_plant_axis *pl, const double *y, double *i)
-{
-    currents(pl, y, i);
+    mgi_plant_axis_currents(pl, y, i);
 }
 
 /* Base acceleration and direct force at t: the grid table when t is on it,
@@ -329,8 +322,10 @@ void mgi_plant_axis_read(mgi_plant_axis *pl, double t, const double *y,
     mgi_plant_axis_read_at(pl, t, y, pa, ab, out);
 }
 
-void mgi_plant_axis_read_at(mgi_plant_axis *pl, double t, const double *y, double pa,
-                            double ab, mgi_plant_axis_reading *out)
+__attribute__((always_inline)) static inline void read_at(mgi_plant_axis *pl, double t,
+                                                          const double *y, double pa,
+                                                          double ab,
+                                                          mgi_plant_axis_reading *out)
 {
     const mgi_plant_axis_params *p = &pl->p;
     const double xf = pl->i_gap != MGI_PLANT_ABSENT ? y[pl->i_gap] : y[0];
@@ -341,6 +336,22 @@ void mgi_plant_axis_read_at(mgi_plant_axis *pl, double t, const double *y, doubl
                                    accel_reading(&p->base_acc, y, pl->i_bacc, ab + g));
     out->payload_accel = mgi_adc_read(&p->payload_acc.adc, &pl->adc_payload, pl->rng, t,
                                       accel_reading(&p->payload_acc, y, pl->i_pacc, pa + g));
+}
+
+void mgi_plant_axis_read_at(mgi_plant_axis *pl, double t, const double *y, double pa,
+                            double ab, mgi_plant_axis_reading *out)
+{
+    read_at(pl, t, y, pa, ab, out);
+}
+
+double mgi_plant_axis_sample(mgi_plant_axis *pl, double t, const double *y,
+                             mgi_plant_axis_reading *out, double *base_accel)
+{
+    double ab;
+    const double pa = accel(pl, t, y, &ab) + ab;
+    read_at(pl, t, y, pa, ab, out);
+    *base_accel = ab;
+    return pa;
 }
 
 void mgi_plant_axis_observe(mgi_plant_axis *pl, const double *y)

@@ -67,29 +67,39 @@ static void clear_cache(mgi_axis_sim *s)
     s->grid.n = 0; /* empty: the first lookup fills it */
 }
 
-static void record(mgi_axis_sim *s, double t, const double *y, double pa, double ab,
-                   const mgi_axis_ctrl_out *o)
+/* The sample the callback sees (built only when there is one). */
+static void emit(mgi_axis_sim *s, double t, const double *y, double pa, double ab,
+                 const double *cur, const mgi_axis_ctrl_out *o)
 {
-    mgi_axis_stats *st = &s->stats;
     mgi_axis_sample smp;
     smp.t_s = t;
     smp.payload_accel_m_s2 = pa;
     smp.base_accel_m_s2 = ab;
     smp.rel_m = y[0];
     smp.n_coils = s->plant.n_coils;
-    mgi_plant_axis_currents(&s->plant, y, smp.current_a);
+    for (unsigned k = 0; k < smp.n_coils; k++)
+        smp.current_a[k] = cur[k];
     smp.force_cmd_n = o->force_cmd_n;
     smp.faults = o->faults;
+    s->on_sample(s->sample_ctx, &smp);
+}
+
+static void record(mgi_axis_sim *s, double t, const double *y, double pa, double ab,
+                   const mgi_axis_ctrl_out *o)
+{
+    mgi_axis_stats *st = &s->stats;
+    double cur[MGI_PLANT_MAX_COILS];
+    mgi_plant_axis_currents(&s->plant, y, cur);
     if (st->steps >= s->settle_steps) {
-        st->base_sq_sum += smp.base_accel_m_s2 * smp.base_accel_m_s2;
-        st->payload_sq_sum += smp.payload_accel_m_s2 * smp.payload_accel_m_s2;
+        st->base_sq_sum += ab * ab;
+        st->payload_sq_sum += pa * pa;
         st->stat_steps++;
     }
     /* Ternaries, not fmax: this runs every tick and fmax is a libm call. */
     const double ax = fabs(y[0]);
     st->max_rel_m = ax > st->max_rel_m ? ax : st->max_rel_m;
-    for (unsigned k = 0; k < smp.n_coils; k++) {
-        const double ai = fabs(smp.current_a[k]);
+    for (unsigned k = 0; k < s->plant.n_coils; k++) {
+        const double ai = fabs(cur[k]);
         st->max_current_a = ai > st->max_current_a ? ai : st->max_current_a;
     }
     if (o->faults & MGI_FAULT_SENSOR_MASK)
@@ -97,7 +107,7 @@ static void record(mgi_axis_sim *s, double t, const double *y, double pa, double
     st->fault_flags |= o->faults;
     st->steps++;
     if (s->on_sample)
-        s->on_sample(s->sample_ctx, &smp);
+        emit(s, t, y, pa, ab, cur, o);
 }
 
 static int control(void *ctx, double t, const double *y, double *u)
@@ -105,8 +115,7 @@ static int control(void *ctx, double t, const double *y, double *u)
     mgi_axis_sim *s = ctx;
     mgi_plant_axis_reading rd;
     double ab;
-    const double pa = mgi_plant_axis_payload_accel(&s->plant, t, y, &ab);
-    mgi_plant_axis_read_at(&s->plant, t, y, pa, ab, &rd);
+    const double pa = mgi_plant_axis_sample(&s->plant, t, y, &rd, &ab);
     const mgi_axis_ctrl_in in = { (mgi_real)rd.gap, (mgi_real)rd.base_accel,
                                   (mgi_real)rd.payload_accel };
     mgi_axis_ctrl_out out;
