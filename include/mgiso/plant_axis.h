@@ -76,6 +76,8 @@ typedef struct {
     void *excite_ctx;
     gsl_rng *rng;         /* sensor noise, seeded */
     mgi_adc_state adc_gap, adc_base, adc_payload;
+    unsigned adc_ideal;   /* bit per converter (gap, base, payload) with no noise,
+                           * bits or failure: set by reset from p */
     mgi_stop_state stop_state;
 } mgi_plant_axis;
 
@@ -92,7 +94,8 @@ mgi_status mgi_plant_axis_init(mgi_plant_axis *pl, const mgi_plant_axis_params *
 void mgi_plant_axis_free(mgi_plant_axis *pl);
 /* Initial state (dim values): x0 at rest, currents and filters settled. */
 void mgi_plant_axis_initial(const mgi_plant_axis *pl, double *y0);
-/* Reseed the noise and clear the sensor, stop and ADC history. */
+/* Reseed the noise and clear the sensor, stop and ADC history (and take
+ * in any change to the converters' settings in pl->p). */
 void mgi_plant_axis_reset(mgi_plant_axis *pl, unsigned long seed);
 
 /* The system function (an mgi_sim_deriv_fn); params is the mgi_plant_axis. */
@@ -132,7 +135,10 @@ void mgi_plant_axis_read_at(mgi_plant_axis *pl, double t, const double *y,
  * closed-loop simulation records beside the readings). */
 double mgi_plant_axis_sample(mgi_plant_axis *pl, double t, const double *y,
                              mgi_plant_axis_reading *out, double *base_accel_m_s2);
-/* After each plant step: contact bookkeeping. */
-void mgi_plant_axis_observe(mgi_plant_axis *pl, const double *y);
+/* After each plant step: contact bookkeeping (inline: every plant step). */
+static inline void mgi_plant_axis_observe(mgi_plant_axis *pl, const double *y)
+{
+    mgi_stop_observe(&pl->p.stop, &pl->stop_state, y[0]);
+}
 
 #endif

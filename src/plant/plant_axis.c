@@ -111,6 +111,9 @@ void mgi_plant_axis_reset(mgi_plant_axis *pl, unsigned long seed)
     memset(&pl->adc_base, 0, sizeof pl->adc_base);
     memset(&pl->adc_payload, 0, sizeof pl->adc_payload);
     memset(&pl->stop_state, 0, sizeof pl->stop_state);
+    pl->adc_ideal = (mgi_adc_ideal(&pl->p.gap.adc) ? 1u : 0u) |
+                    (mgi_adc_ideal(&pl->p.base_acc.adc) ? 2u : 0u) |
+                    (mgi_adc_ideal(&pl->p.payload_acc.adc) ? 4u : 0u);
     pl->stop_state.in_contact = fabs(pl->p.initial_x_m) >= pl->p.stop.stroke_m;
 }
 
@@ -216,8 +219,10 @@ static inline void ext_accel3(const mgi_plant_axis *pl, double t, double h, doub
         const double off = kf - (double)(k + g->k0);
         if (k >= 0 && k + 2 < g->n && off < 1e-6 && off > -1e-6 && steps > 1.0 - 1e-9 &&
             steps < 1.0 + 1e-9) {
-            for (int j = 0; j < 3; j++)
-                e[j] = (g->f[k + j] - pl->weight_n) * pl->inv_mass - g->a[k + j];
+            const double *a = g->a + k, *f = g->f + k;
+            e[0] = (f[0] - pl->weight_n) * pl->inv_mass - a[0];
+            e[1] = (f[1] - pl->weight_n) * pl->inv_mass - a[1];
+            e[2] = (f[2] - pl->weight_n) * pl->inv_mass - a[2];
             return;
         }
     }
@@ -305,6 +310,17 @@ double mgi_plant_axis_payload_accel(const mgi_plant_axis *pl, double t, const do
     return xdd + ab;
 }
 
+/* mgi_adc_read with its ideal test done once at reset. */
+static inline double convert(const mgi_adc *a, unsigned ideal, mgi_adc_state *s, gsl_rng *rng,
+                             double t, double v)
+{
+    if (ideal) {
+        s->last = v;
+        return v;
+    }
+    return mgi_adc_read_full(a, s, rng, t, v);
+}
+
 static double accel_reading(const mgi_accelerometer *a, const double *q, size_t at,
                             double specific)
 {
@@ -329,13 +345,14 @@ __attribute__((always_inline)) static inline void read_at(mgi_plant_axis *pl, do
 {
     const mgi_plant_axis_params *p = &pl->p;
     const double xf = pl->i_gap != MGI_PLANT_ABSENT ? y[pl->i_gap] : y[0];
-    out->gap = mgi_adc_read(&p->gap.adc, &pl->adc_gap, pl->rng, t,
-                            p->gap.offset + p->gap.sign * xf);
+    const unsigned ideal = pl->adc_ideal; /* one test per converter, not three */
+    out->gap = convert(&p->gap.adc, ideal & 1u, &pl->adc_gap, pl->rng, t,
+                       p->gap.offset + p->gap.sign * xf);
     const double g = p->gravity_m_s2;
-    out->base_accel = mgi_adc_read(&p->base_acc.adc, &pl->adc_base, pl->rng, t,
-                                   accel_reading(&p->base_acc, y, pl->i_bacc, ab + g));
-    out->payload_accel = mgi_adc_read(&p->payload_acc.adc, &pl->adc_payload, pl->rng, t,
-                                      accel_reading(&p->payload_acc, y, pl->i_pacc, pa + g));
+    out->base_accel = convert(&p->base_acc.adc, ideal & 2u, &pl->adc_base, pl->rng, t,
+                              accel_reading(&p->base_acc, y, pl->i_bacc, ab + g));
+    out->payload_accel = convert(&p->payload_acc.adc, ideal & 4u, &pl->adc_payload, pl->rng, t,
+                                 accel_reading(&p->payload_acc, y, pl->i_pacc, pa + g));
 }
 
 void mgi_plant_axis_read_at(mgi_plant_axis *pl, double t, const double *y, double pa,
@@ -354,7 +371,3 @@ double mgi_plant_axis_sample(mgi_plant_axis *pl, double t, const double *y,
     return pa;
 }
 
-void mgi_plant_axis_observe(mgi_plant_axis *pl, const double *y)
-{
-    mgi_stop_observe(&pl->p.stop, &pl->stop_state, y[0]);
-}
