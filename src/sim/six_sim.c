@@ -105,8 +105,11 @@ typedef struct {
     mgi_ctrl_six_out out;
     mgi_six_sample smp;
     double cur[MGI_SIX_MAX_MAGNETS], cur_next[MGI_SIX_MAX_MAGNETS];
-    mgi_six_base_motion m0, m1;
-    mgi_rigid6_base b0, bh, b1;
+    /* The base at the start and the end of the step, swapped (not copied)
+     * as the step advances; bh at the middle. */
+    mgi_six_base_motion mm[2], *m0, *m1;
+    mgi_rigid6_base bb[2], *b0, *b1, bh;
+    mgi_rigid6_pose_cache pose; /* of x at b0, for the step's first stage */
     bool in_contact[MGI_SIX_MAX_CHANNELS];
     double g[3];
     /* summary accumulators */
@@ -148,15 +151,21 @@ void mgi_six_accel_truth(const mgi_six_layout *l, const mgi_six_base_motion *m,
     double fw[3], fb[3], ab[3];
     for (int i = 0; i < 3; i++)
         fw[i] = m->acc_m_s2[i] - g[i];
-    for (int i = 0; i < 3; i++) {
-        fb[i] = b->rot[0][i] * fw[0] + b->rot[1][i] * fw[1] + b->rot[2][i] * fw[2];
-        ab[i] = b->rot[0][i] * m->angacc_rad_s2[0] + b->rot[1][i] * m->angacc_rad_s2[1] +
-                b->rot[2][i] * m->angacc_rad_s2[2];
+    if (b->level) { /* Rb = I: the products by 0 and 1 change nothing */
+        for (int i = 0; i < 3; i++)
+            fb[i] = fw[i], ab[i] = m->angacc_rad_s2[i];
+    } else {
+        for (int i = 0; i < 3; i++) {
+            fb[i] = b->rot[0][i] * fw[0] + b->rot[1][i] * fw[1] + b->rot[2][i] * fw[2];
+            ab[i] = b->rot[0][i] * m->angacc_rad_s2[0] + b->rot[1][i] * m->angacc_rad_s2[1] +
+                    b->rot[2][i] * m->angacc_rad_s2[2];
+        }
     }
     for (size_t s = 0; s < l->n_sites; s++) {
         const double *p = l->site[s].pos_m;
         double a[3] = { fb[0] + ab[1] * p[2] - ab[2] * p[1], fb[1] + ab[2] * p[0] - ab[0] * p[2],
                         fb[2] + ab[0] * p[1] - ab[1] * p[0] };
+#pragma GCC unroll 3
         for (int ax = 0; ax < 3; ax++) {
             const double *e = l->site[s].axis[ax];
             acc[3 * s + (size_t)ax] = e[0] * a[0] + e[1] * a[1] + e[2] * a[2];
@@ -164,19 +173,24 @@ void mgi_six_accel_truth(const mgi_six_layout *l, const mgi_six_base_motion *m,
     }
 }
 
+/* Contact bookkeeping per site axis; the running maxima are kept in
+ * locals (the stores into the summary would otherwise be redone per
+ * channel: the compiler cannot tell they do not alias disp). */
 static void track_contacts(run_ctx *r, const double *disp, mgi_six_summary *sum, double t)
 {
     const mgi_six_layout *l = &r->sc->layout;
-    double lim = 0.5 * l->stroke_m;
-    bool any = false;
-    for (size_t c = 0; c < 3 * l->n_sites; c++) {
+    double lim = 0.5 * l->stroke_m, max_pen = sum->max_penetration_m;
+    double max_rel = sum->max_rel_disp_m;
+    bool any = false, lifted = r->lifted;
+    size_t nch = 3 * l->n_sites;
+    for (size_t c = 0; c < nch; c++) {
         double d = disp[c], pen = fabs(d) - lim;
         bool now = pen > 0.0;
         any |= now;
-        sum->max_penetration_m = maxd(sum->max_penetration_m, pen);
+        max_pen = maxd(max_pen, pen);
         if (now && !r->in_contact[c]) {
             sum->contact_events++;
-            if (r->lifted)
+            if (lifted)
                 sum->touchdowns_after_liftoff++;
             double up = -(l->site[c / 3].axis[c % 3][0] * r->g[0] +
                           l->site[c / 3].axis[c % 3][1] * r->g[1] +
@@ -185,10 +199,12 @@ static void track_contacts(run_ctx *r, const double *disp, mgi_six_summary *sum,
                 sum->upper_stop_contacts++;
         }
         r->in_contact[c] = now;
-        if (r->lifted)
-            sum->max_rel_disp_m = maxd(sum->max_rel_disp_m, fabs(d));
+        if (lifted)
+            max_rel = maxd(max_rel, fabs(d));
     }
-    if (!r->lifted && !any) {
+    sum->max_penetration_m = max_pen;
+    sum->max_rel_disp_m = max_rel;
+    if (!lifted && !any) {
         r->lifted = true;
         sum->liftoff_time_s = t;
     }
@@ -198,7 +214,8 @@ static void gap_stats(run_ctx *r, mgi_six_summary *sum, double t)
 {
     const mgi_six_layout *l = &r->sc->layout;
     double tol = 0.05 * 0.5 * l->stroke_m, worst = 0.0;
-    for (size_t j = 0; j < l->n_magnets; j++)
+    size_t nm = l->n_magnets;
+    for (size_t j = 0; j < nm; j++)
         worst = maxd(worst, fabs(r->smp.gap_m[j] - l->mag[j].gap_m));
     if (worst > tol || !r->lifted)
         sum->settle_time_s = NAN;
@@ -208,24 +225,26 @@ static void gap_stats(run_ctx *r, mgi_six_summary *sum, double t)
         sum->max_gap_error_m = maxd(sum->max_gap_error_m, worst);
 }
 
-/* What the summary needs every step: gaps, forces, accelerations. */
+/* What the summary needs every step: forces, accelerations (the gaps
+ * are measured already). */
 static void record(run_ctx *r, const double *v_old, const double *w_old, const double *w_new,
-                   double dt, double t, double *disp)
+                   double dt, double t)
 {
     mgi_six_sample *s = &r->smp;
     s->t_s = t;
     for (int k = 0; k < 3; k++) {
         s->payload_acc[k] = (r->x.v[k] - v_old[k]) / dt;
         s->payload_acc[3 + k] = (w_new[k] - w_old[k]) / dt;
-        s->base_acc[k] = r->m0.acc_m_s2[k];
-        s->base_acc[3 + k] = r->m0.angacc_rad_s2[k];
+        s->base_acc[k] = r->m0->acc_m_s2[k];
+        s->base_acc[3 + k] = r->m0->angacc_rad_s2[k];
     }
-    mgi_rigid6_measure(&r->plant, &r->x, &r->b0, s->gap_m, disp); /* disp: for the next step */
-    s->n_mag = r->sc->layout.n_magnets;
-    for (size_t j = 0; j < s->n_mag; j++) {
-        s->current_a[j] = r->cur[j];
-        double h = maxd(s->gap_m[j], r->plant.min_gap_m);
-        s->force_n[j] = r->sc->layout.mag[j].kappa_n_m2_per_a2 * r->cur[j] * r->cur[j] / (h * h);
+    size_t nm = r->plant.n_mag;
+    double hmin = r->plant.min_gap_m;
+    s->n_mag = nm;
+    for (size_t j = 0; j < nm; j++) {
+        double i = r->cur[j], h = maxd(s->gap_m[j], hmin);
+        s->current_a[j] = i;
+        s->force_n[j] = r->plant.mag_kappa[j] * i * i / (h * h);
     }
 }
 
@@ -234,31 +253,40 @@ static void record_pose(run_ctx *r)
 {
     mgi_rigid6_pose(&r->x, r->smp.payload);
     for (int k = 0; k < 3; k++) {
-        r->smp.base[k] = r->m0.pos_m[k];
-        r->smp.base[3 + k] = r->m0.rot_rad[k];
+        r->smp.base[k] = r->m0->pos_m[k];
+        r->smp.base[3 + k] = r->m0->rot_rad[k];
     }
 }
 
-static void world_angvel(const mgi_rigid6_state *x, double ww[3])
+/* The payload's world angular velocity and its gaps and site
+ * displacements (disp: for the next step), all from one pose, which the
+ * next step's first RK4 stage reuses. */
+static void measure(run_ctx *r, double *gap_m, double *disp, double ww[3])
 {
-    double rot[3][3];
-    mgi_quat_to_rot(x->q, rot);
+    mgi_rigid6_measure_cached(&r->plant, &r->x, r->b0, &r->pose, gap_m, disp);
+    const double (*rot)[3] = r->pose.rot;
     for (int i = 0; i < 3; i++)
-        ww[i] = rot[i][0] * x->w[0] + rot[i][1] * x->w[1] + rot[i][2] * x->w[2];
+        ww[i] = rot[i][0] * r->x.w[0] + rot[i][1] * r->x.w[1] + rot[i][2] * r->x.w[2];
 }
 
 /* The plant over one controller period, substeps RK4 steps. */
 static void advance_plant(run_ctx *r, double h)
 {
     for (int k = 0; k < r->sc->substeps; k++) {
-        mgi_six_env_eval(&r->env, 1, &r->m1);
-        mgi_rigid6_base_prepare(&r->m1, &r->bh);
-        mgi_six_env_eval(&r->env, 2, &r->m1);
-        mgi_rigid6_base_prepare(&r->m1, &r->b1);
-        mgi_rigid6_rk4(&r->plant, &r->x, &r->b0, &r->bh, &r->b1, r->cur, r->g, h);
+        mgi_six_env_eval(&r->env, 1, r->m1); /* the middle, only for bh */
+        mgi_rigid6_base_prepare(r->m1, &r->bh);
+        mgi_six_env_eval(&r->env, 2, r->m1);
+        mgi_rigid6_base_prepare(r->m1, r->b1);
+        if (k == 0) /* the pose of x at b0 is at hand */
+            mgi_rigid6_rk4_cached(&r->plant, &r->x, &r->pose, r->b0, &r->bh, r->b1, r->cur, r->g,
+                                  h);
+        else
+            mgi_rigid6_rk4(&r->plant, &r->x, r->b0, &r->bh, r->b1, r->cur, r->g, h);
         mgi_six_env_advance(&r->env);
-        r->m0 = r->m1;
-        r->b0 = r->b1;
+        mgi_six_base_motion *m = r->m0;
+        mgi_rigid6_base *b = r->b0;
+        r->m0 = r->m1, r->m1 = m;
+        r->b0 = r->b1, r->b1 = b;
     }
 }
 
@@ -269,7 +297,7 @@ static void payload_accel_truth(run_ctx *r, double *out)
 {
     const mgi_six_layout *l = &r->sc->layout;
     double ds[13], rot[3][3], w[3], al[3];
-    mgi_rigid6_deriv(&r->plant, &r->x, &r->b0, r->cur, r->g, ds);
+    mgi_rigid6_deriv(&r->plant, &r->x, r->b0, r->cur, r->g, ds);
     mgi_quat_to_rot(r->x.q, rot);
     for (int i = 0; i < 3; i++) {
         w[i] = rot[i][0] * r->x.w[0] + rot[i][1] * r->x.w[1] + rot[i][2] * r->x.w[2];
@@ -302,7 +330,7 @@ static void control(run_ctx *r, double *disp)
     size_t nch = 3 * sc->layout.n_sites, nm = sc->layout.n_magnets;
     double acc[MGI_SIX_MAX_CHANNELS], yg[MGI_SIX_MAX_CHANNELS], ya[MGI_SIX_MAX_CHANNELS];
     mgi_real gin[MGI_SIX_MAX_CHANNELS], ain[MGI_SIX_MAX_CHANNELS];
-    mgi_six_accel_truth(&sc->layout, &r->m0, &r->b0, r->g, acc);
+    mgi_six_accel_truth(&sc->layout, r->m0, r->b0, r->g, acc);
     mgi_six_sensors_sample(&r->sens, disp, acc, yg, ya);
     for (size_t c = 0; c < nch; c++)
         gin[c] = (mgi_real)yg[c], ain[c] = (mgi_real)ya[c];
@@ -317,12 +345,12 @@ static void control(run_ctx *r, double *disp)
     }
     mgi_ctrl_six_step_pa(&r->ctrl, gin, ain, pa, &r->out);
     r->smp.flags = r->out.flags;
-    for (size_t j = 0; j < nm; j++) {
-        double i = (double)r->out.current_a[j];
-        if (sc->compute_delay)
-            r->cur[j] = r->cur_next[j], r->cur_next[j] = i;
-        else
-            r->cur[j] = i;
+    if (sc->compute_delay) {
+        for (size_t j = 0; j < nm; j++)
+            r->cur[j] = r->cur_next[j], r->cur_next[j] = (double)r->out.current_a[j];
+    } else {
+        for (size_t j = 0; j < nm; j++)
+            r->cur[j] = (double)r->out.current_a[j];
     }
 }
 
@@ -353,14 +381,16 @@ static mgi_status setup(run_ctx *r, const mgi_six_scenario *sc, mgi_error *err)
     if (st)
         return st;
     r->sc = sc;
+    r->m0 = &r->mm[0], r->m1 = &r->mm[1];
+    r->b0 = &r->bb[0], r->b1 = &r->bb[1];
     if ((st = mgi_rigid6_init(&r->plant, &sc->layout, sc->umb_k, sc->umb_c, err)))
         return st;
     double dt = 1.0 / (double)sc->ctrl.rate_hz;
     mgi_six_env_start(&r->env, &sc->env, dt / sc->substeps);
-    mgi_six_env_eval(&r->env, 0, &r->m0);
-    mgi_rigid6_base_prepare(&r->m0, &r->b0);
+    mgi_six_env_eval(&r->env, 0, r->m0);
+    mgi_rigid6_base_prepare(r->m0, r->b0);
     mgi_six_gravity_at(&sc->env.gravity, 0.0, r->g);
-    mgi_six_start_state(sc, &r->env, &r->b0, r->g, &r->x);
+    mgi_six_start_state(sc, &r->env, r->b0, r->g, &r->x);
     mgi_ctrl_six_params p = sc->ctrl;
     mgi_six_ctrl_geometry(&sc->layout, &p);
     mgi_ctrl_six_init(&r->ctrl, &p); /* checked above */
@@ -380,13 +410,13 @@ mgi_status mgi_six_run(const mgi_six_scenario *sc, size_t decimate, mgi_six_samp
         goto done;
     double dt = 1.0 / (double)sc->ctrl.rate_hz, h = dt / sc->substeps;
     long n = lround(sc->duration_s / dt);
+    size_t nm = sc->layout.n_magnets;
     double disp[MGI_SIX_MAX_CHANNELS];
     r->lifted = !sc->start_on_stops;
     if (r->lifted)
         sum->liftoff_time_s = 0.0;
     double w_old[3], w_new[3];
-    world_angvel(&r->x, w_new);
-    mgi_rigid6_site_disp(&r->plant, &r->x, &r->b0, disp);
+    measure(r, NULL, disp, w_new);
     for (long i = 0; i < n; i++) {
         double t = (double)i * dt, v_old[3];
         mgi_six_gravity_at(&sc->env.gravity, t, r->g);
@@ -395,15 +425,17 @@ mgi_status mgi_six_run(const mgi_six_scenario *sc, size_t decimate, mgi_six_samp
         memcpy(v_old, r->x.v, sizeof v_old);
         memcpy(w_old, w_new, sizeof w_old);
         advance_plant(r, h);
-        world_angvel(&r->x, w_new);
-        record(r, v_old, w_old, w_new, dt, t + dt, disp);
+        measure(r, r->smp.gap_m, disp, w_new);
+        record(r, v_old, w_old, w_new, dt, t + dt);
         gap_stats(r, sum, t + dt);
         rms_accumulate(r, t + dt);
         double qn = sqrt(r->x.q[0] * r->x.q[0] + r->x.q[1] * r->x.q[1] + r->x.q[2] * r->x.q[2] +
                          r->x.q[3] * r->x.q[3]);
         sum->max_quat_norm_error = maxd(sum->max_quat_norm_error, fabs(qn - 1.0));
-        for (size_t j = 0; j < sc->layout.n_magnets; j++)
-            sum->max_current_a = maxd(sum->max_current_a, r->cur[j]);
+        double imax = sum->max_current_a;
+        for (size_t j = 0; j < nm; j++)
+            imax = maxd(imax, r->cur[j]);
+        sum->max_current_a = imax;
         if (r->out.flags & MGI_CTRL_SIX_FAULT_INPUT)
             sum->faults++;
         if (!isfinite(r->x.r[0] + r->x.r[1] + r->x.r[2] + r->x.q[0])) {

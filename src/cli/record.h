@@ -1,0 +1,128 @@
+/* What `mgiso analyze` and `mgiso predict` share: opening a record,
+ * streaming it into the analysis, the per-axis Welch PSD in g^2/Hz, the
+ * one-third-octave table, and writing a table as CSV or JSON.
+ *
+ * Every function returns an exit code (MGI_EXIT_OK, or MGI_EXIT_USAGE for a
+ * bad file or option, MGI_EXIT_RUNTIME otherwise) after printing one line.
+ */
+#ifndef MGISO_CLI_RECORD_H
+#define MGISO_CLI_RECORD_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdio.h>
+
+#include "mgiso/accel.h"
+#include "mgiso/json.h"
+#include "mgiso/oto.h"
+#include "mgiso/status.h"
+#include "mgiso/welch.h"
+
+/* Channels of a PSD: x, y, z and their sum. */
+#define MGI_REC_CH 4
+
+typedef struct {
+    const char *path;
+    mgi_accel_units units;
+    long nfft;      /* 0: the default of mgi_welch_default_nfft */
+    double overlap; /* fraction of nfft, [0, 1) */
+    const char *requirement; /* band table CSV; NULL: the built-in ISS table */
+} mgi_rec_opts;
+
+/* The bands and limits OTO tables are judged against. */
+typedef struct {
+    const mgi_oto_band *bands;
+    size_t n;
+    mgi_oto_band *owned; /* read from a file */
+    const char *label;   /* for plots */
+} mgi_rec_requirement;
+
+/* The built-in ISS requirement, or o->requirement read and checked (its
+ * header as data/iss-requirement-oto.csv's). */
+int mgi_rec_requirement_load(const char *cmd, const mgi_rec_opts *o, mgi_rec_requirement *r);
+void mgi_rec_requirement_free(mgi_rec_requirement *r);
+
+typedef struct {
+    mgi_accel_info info;
+    size_t nfft, noverlap, n_segments, n_freq;
+    double df_hz;
+    double *psd_g2hz[MGI_REC_CH]; /* n_freq values each */
+} mgi_rec_psd;
+
+/* Exit code for a library status: bad input 2, anything else 1. */
+int mgi_rec_exit(const char *cmd, mgi_status st, const mgi_error *err);
+
+int mgi_rec_open(const char *cmd, const mgi_rec_opts *o, mgi_accel_reader **r);
+
+/* Segment length and overlap for a record of info->n_samples. */
+int mgi_rec_segments(const char *cmd, const mgi_rec_opts *o, const mgi_accel_info *info,
+                     size_t *nfft, size_t *noverlap);
+
+/* Pushes every block's three axes (m/s^2) to push(). */
+typedef void (*mgi_rec_push_fn)(void *ctx, const double *const *a_m_s2, size_t n);
+int mgi_rec_stream(const char *cmd, mgi_accel_reader *r, mgi_rec_push_fn push, void *ctx);
+
+/* The whole PSD pipeline; on_segment (may be NULL) sees each segment's
+ * densities in (m/s^2)^2/Hz for x, y, z. */
+int mgi_rec_psd_run(const char *cmd, const mgi_rec_opts *o, mgi_welch_segment_fn on_segment,
+                    void *ctx, mgi_rec_psd *out);
+void mgi_rec_psd_free(mgi_rec_psd *p);
+
+/* One-third-octave rows of the requirement's bands that hold a bin:
+ * lower, centre, upper (Hz), then RMS (g) of each of n_psd densities on
+ * the same grid, then the limit (g) and ok (the last density within the
+ * limit). rows must hold req->n x (n_psd + 5) values; returns the row
+ * count. */
+size_t mgi_rec_oto(const mgi_rec_requirement *req, const double *const *psd_g2hz, size_t n_psd,
+                   size_t n_freq, double df_hz, double *rows);
+
+/* Plots OTO rows (as from mgi_rec_oto: columns 0 and 2 the band edges) as
+ * bars, series s taken from column value_col[s], against the
+ * requirement's step line. */
+int mgi_rec_plot_oto(const char *cmd, const char *path, const char *title,
+                     const mgi_rec_requirement *req, const double *rows, size_t n_rows,
+                     size_t n_cols, const size_t *value_col, const char *const *labels,
+                     size_t n_series);
+
+/* Log y limits for PSD plots: the top decade of the values and 10 decades
+ * below it (a record's quiet bands would otherwise squeeze the labels). */
+void mgi_rec_psd_limits(const double *const *y, size_t n_series, size_t n, double *ymin,
+                        double *ymax);
+
+/* Table output. A column is a number, or a flag written true/false. */
+typedef struct {
+    const char *name;
+    bool is_flag;
+} mgi_rec_col;
+
+/* Optional JSON "record" description, written before the rows. */
+typedef struct {
+    const char *command;
+    const char *path;
+    const mgi_accel_info *info;
+    const mgi_rec_psd *psd; /* may be NULL (no spectral analysis) */
+    /* Optional: more keys of the "record" object (e.g. the model). */
+    void (*extra)(mgi_json *j, const void *ctx);
+    const void *extra_ctx;
+} mgi_rec_meta;
+
+/* CSV: the header line, then rows (%.9g). JSON: {"record": ..., "rows":
+ * [{name: value, ...}, ...]}. data is row-major, n_rows x n_cols. */
+void mgi_rec_write_table(FILE *f, bool json, const mgi_rec_meta *meta, const mgi_rec_col *cols,
+                         size_t n_cols, const double *data, size_t n_rows);
+
+/* The options analyze and predict share, for their getopt_long tables. */
+#define MGI_REC_LONG_OPTIONS                                                                  \
+    { "nfft", required_argument, 0, 'n' }, { "overlap", required_argument, 0, 'v' },         \
+    { "units", required_argument, 0, 'u' }, { "format", required_argument, 0, 'f' },         \
+    { "plot", required_argument, 0, 'P' }, { "requirement", required_argument, 0, 'R' }
+
+/* The one FILE operand left after getopt_long (argv[optind]). */
+int mgi_rec_file_operand(const char *cmd, int argc, char **argv, const char **path);
+
+/* Handles one of MGI_REC_LONG_OPTIONS: returns 1 when parsed, 0 when the
+ * value is bad (one line printed), -1 when c is not one of them. */
+int mgi_rec_option(const char *cmd, int c, const char *arg, mgi_rec_opts *rec, bool *json,
+                   const char **plot);
+
+#endif
