@@ -167,6 +167,7 @@ mgi_status mgi_six_plot_gaps(const char *path, const char *title, const double *
     ax.title = title;
     ax.xlabel = "time (s)";
     ax.ylabel = "gap (mm)";
+    ax.legend = MGI_LEGEND_OUTSIDE_RIGHT;
     st = mgi_plot_lines(path, &ax, s, n_mag, err);
 done:
     free(y);
@@ -229,6 +230,7 @@ mgi_status mgi_six_plot_transmissibility(const char *path, const char *title,
     ax.logx = ax.logy = true;
     ax.ymin = 1e-5; /* below: numerical floor of the fit, not coupling */
     ax.ymax = 10.0;
+    ax.legend = MGI_LEGEND_OUTSIDE_RIGHT; /* twelve entries: beside, not over, the curves */
     mgi_status st = mgi_plot_lines(path, &ax, s, 12, err);
     free(y);
     return st;
