@@ -29,4 +29,17 @@ static inline const char *mgi_test_src(void)
     return s ? s : ".";
 }
 
+/* Write text to a new temporary file and put its name in path (at least
+ * 32 bytes); the caller removes it. */
+static inline void mgi_test_temp_file(const char *text, char *path, size_t n)
+{
+    snprintf(path, n, "/tmp/mgi_test_XXXXXX");
+    int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    FILE *f = fdopen(fd, "w");
+    assert_non_null(f);
+    fputs(text, f);
+    fclose(f);
+}
+
 #endif

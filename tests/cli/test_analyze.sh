@@ -8,19 +8,7 @@ set -u
 M=$1
 S=${MGI_SRC:-.}
 F="$S/data/sams/2014_10_22_09_36_36.324-2014_10_22_09_37_35.317.121f03006"
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
-
-bad() {
-    want=$1; shift
-    "$M" "$@" >"$T/out" 2>"$T/err"
-    rc=$?
-    [ $rc -eq "$want" ] || fail "exit $rc (want $want): $*"
-    [ -s "$T/out" ] && fail "stdout not empty: $*"
-    [ "$(wc -l <"$T/err")" -eq 1 ] || fail "stderr not one line: $* -> $(cat "$T/err")"
-}
+. "${MGI_SRC:-.}/tests/cli/lib.sh"
 
 # --- headers and values ----------------------------------------------------
 "$M" analyze "$F" >"$T/oto.csv" || fail "analyze (default --oto)"
@@ -91,17 +79,17 @@ awk -F, 'NR == FNR { if (FNR > 1) { f[FNR] = $1; p[FNR] = $5; n = FNR }; next }
 "$M" predict "$F" --model passive --requirement "$T/req.csv" | awk 'END { exit NR != 3 }' \
     || fail "predict --requirement"
 printf 'lo,c,hi,g\n1,1.4,2,1e-5\n' >"$T/req_hdr.csv"
-bad 2 analyze "$F" --requirement "$T/req_hdr.csv"
+bad analyze "$F" --requirement "$T/req_hdr.csv"
 printf 'band_lower_hz,band_center_hz,band_upper_hz,requirement_rms_g\n1,1.4,2,1e-5\n1.5,2,3,1e-5\n' \
     >"$T/req_overlap.csv"
-bad 2 analyze "$F" --requirement "$T/req_overlap.csv"
+bad analyze "$F" --requirement "$T/req_overlap.csv"
 printf 'band_lower_hz,band_center_hz,band_upper_hz,requirement_rms_g\n1,1.4,2,x\n' >"$T/req_nan.csv"
-bad 2 analyze "$F" --requirement "$T/req_nan.csv"
+bad analyze "$F" --requirement "$T/req_nan.csv"
 printf 'band_lower_hz,band_center_hz,band_upper_hz,requirement_rms_g\n' >"$T/req_empty.csv"
-bad 2 analyze "$F" --requirement "$T/req_empty.csv"
-bad 2 analyze "$F" --requirement "$T/none.csv"
-bad 2 analyze "$F" --psd --requirement "$T/req.csv"
-bad 2 predict "$F" --model passive --psd --requirement "$T/req.csv"
+bad analyze "$F" --requirement "$T/req_empty.csv"
+bad analyze "$F" --requirement "$T/none.csv"
+bad analyze "$F" --psd --requirement "$T/req.csv"
+bad predict "$F" --model passive --psd --requirement "$T/req.csv"
 
 # --- CSV export (od, independent of mgiso) gives the same OTO --------------
 od -An -v -t f4 -w16 "$F" | awk 'BEGIN { print "t_s,ax,ay,az" }
@@ -175,7 +163,7 @@ paste -d, "$T/pm.csv" "$T/ps.csv" | awk -F, 'NR > 1 && $2 >= 0.2 && $2 <= 8 { n+
     if (b < 0.99 || b > 1.01) { print "base", $2, b; bad = 1 }
     if (r < 0.94 || r > 1.06) { print "ratio", $2, r; bad = 1 }
 } END { if (n < 10) bad = 1; exit bad }' || fail "scenario vs model"
-bad 2 predict "$F" --scenario "$S/examples/lab-isolation.cfg"   # 6-DOF: no recorded base
+bad predict "$F" --scenario "$S/examples/lab-isolation.cfg"   # 6-DOF: no recorded base
 "$M" predict "$F" --scenario "$S/examples/lorentz-1dof.cfg" --axis z --psd >"$T/pz.csv" \
     || fail "predict --scenario --psd"
 awk -F, 'NR > 1 && $2 > 0 { r = sqrt($4 / $2); if ((($3 - r) / r)^2 > 1e-12) bad = 1 }
@@ -196,66 +184,66 @@ png() { [ "$(od -An -c -N4 "$1" | tr -d ' ')" = "211PNG" ] || fail "not a PNG: $
 # --- bad files ---------------------------------------------------------------
 H="$F.header"
 : >"$T/empty"; cp "$H" "$T/empty.header"
-bad 2 analyze "$T/empty"
+bad analyze "$T/empty"
 head -c 100 "$F" >"$T/trunc"; cp "$H" "$T/trunc.header"
-bad 2 analyze "$T/trunc"
+bad analyze "$T/trunc"
 grep -q "multiple of the 16-byte record" "$T/err" || fail "truncated message"
 cp "$F" "$T/nohdr"
-bad 2 analyze "$T/nohdr"
+bad analyze "$T/nohdr"
 cp "$F" "$T/nosr"; grep -v SampleRate "$H" >"$T/nosr.header"
-bad 2 analyze "$T/nosr"
+bad analyze "$T/nosr"
 grep -q "SampleRate" "$T/err" || fail "missing SampleRate message"
 cp "$F" "$T/negsr"; sed 's/142.00/-142/' "$H" >"$T/negsr.header"
-bad 2 analyze "$T/negsr"
+bad analyze "$T/negsr"
 cp "$F" "$T/zsr"; sed 's/142.00/0/' "$H" >"$T/zsr.header"
-bad 2 analyze "$T/zsr"
+bad analyze "$T/zsr"
 cp "$F" "$T/xml"; sed 's/<\/Gain>//' "$H" >"$T/xml.header"
-bad 2 analyze "$T/xml"
+bad analyze "$T/xml"
 # Two records: t = 0 then NaN; and t = 0 twice.
 printf '\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\300\177\0\0\0\0\0\0\0\0\0\0\0\0' >"$T/nan"
 cp "$H" "$T/nan.header"
-bad 2 analyze "$T/nan"
+bad analyze "$T/nan"
 grep -q "nan" "$T/err" || fail "nan message"
 head -c 32 /dev/zero >"$T/flat"; cp "$H" "$T/flat.header"
-bad 2 analyze "$T/flat"
+bad analyze "$T/flat"
 grep -q "does not increase" "$T/err" || fail "non-increasing message"
-bad 2 analyze "$T/missing.csv" --units g
+bad analyze "$T/missing.csv" --units g
 printf 't_s,ax,ay,az\n' >"$T/rows0.csv"
-bad 2 analyze "$T/rows0.csv" --units g
+bad analyze "$T/rows0.csv" --units g
 printf 't_s,ax,ay,az\n0,1,2,3\n0.1,1,inf,3\n0.2,1,2,3\n' >"$T/inf.csv"
-bad 2 analyze "$T/inf.csv" --units g
+bad analyze "$T/inf.csv" --units g
 printf 't_s,ax,ay,az\n0,1,2,3\n0.1,1,2,3\n0.1,1,2,3\n' >"$T/dup.csv"
-bad 2 analyze "$T/dup.csv" --units g
-bad 2 analyze "$T/sams.csv"                 # units not declared
-bad 2 analyze "$F" --units ug               # PAD is in g
-bad 2 predict "$T/trunc" --model passive
+bad analyze "$T/dup.csv" --units g
+bad analyze "$T/sams.csv"                 # units not declared
+bad analyze "$F" --units ug               # PAD is in g
+bad predict "$T/trunc" --model passive
 
 # --- bad options -------------------------------------------------------------
-bad 2 analyze
-bad 2 analyze "$F" "$F"
-bad 2 analyze "$F" --psd --oto
-bad 2 analyze "$F" --nfft 1
-bad 2 analyze "$F" --nfft 9000              # longer than the record
-bad 2 analyze "$F" --nfft 12x
-bad 2 analyze "$F" --overlap 1
-bad 2 analyze "$F" --overlap -0.1
-bad 2 analyze "$F" --units furlong
-bad 2 analyze "$F" --format xml
-bad 2 analyze "$F" --plot "$T/x.jpg"
-bad 2 analyze "$F" --plot /nonexistent/x.png
-bad 2 analyze "$F" --rms-interval 0
-bad 2 analyze "$F" --rms-interval 100       # longer than the record
-bad 2 analyze "$F" --frobnicate
-bad 2 analyze "$F" --nfft
-bad 2 predict "$F"
-bad 2 predict "$F" --model bogus
-bad 2 predict "$F" --model passive --zeta -1
-bad 2 predict "$F" --model passive --fn 0
-bad 2 predict "$F" --model feedforward --ff-scale-error 1.5
-bad 2 predict "$F" --model passive --scenario x.cfg
-bad 2 predict "$F" --model passive --psd --oto
-bad 2 predict "$F" --model passive --axis w
-bad 2 predict "$F" --scenario x.cfg         # no such file
+bad analyze
+bad analyze "$F" "$F"
+bad analyze "$F" --psd --oto
+bad analyze "$F" --nfft 1
+bad analyze "$F" --nfft 9000              # longer than the record
+bad analyze "$F" --nfft 12x
+bad analyze "$F" --overlap 1
+bad analyze "$F" --overlap -0.1
+bad analyze "$F" --units furlong
+bad analyze "$F" --format xml
+bad analyze "$F" --plot "$T/x.jpg"
+bad analyze "$F" --plot /nonexistent/x.png
+bad analyze "$F" --rms-interval 0
+bad analyze "$F" --rms-interval 100       # longer than the record
+bad analyze "$F" --frobnicate
+bad analyze "$F" --nfft
+bad predict "$F"
+bad predict "$F" --model bogus
+bad predict "$F" --model passive --zeta -1
+bad predict "$F" --model passive --fn 0
+bad predict "$F" --model feedforward --ff-scale-error 1.5
+bad predict "$F" --model passive --scenario x.cfg
+bad predict "$F" --model passive --psd --oto
+bad predict "$F" --model passive --axis w
+bad predict "$F" --scenario x.cfg         # no such file
 "$M" analyze --help | grep -q "usage: mgiso analyze" || fail "analyze --help"
 "$M" predict --help | grep -q "usage: mgiso predict" || fail "predict --help"
 

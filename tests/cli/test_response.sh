@@ -3,19 +3,7 @@
 # with awk (independent of src/), and every bad input of issue 2.
 set -u
 M=$1
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
-
-# Exit 2, nothing on stdout, exactly one line on stderr.
-bad() {
-    "$M" "$@" >"$T/out" 2>"$T/err"
-    rc=$?
-    [ $rc -eq 2 ] || fail "exit $rc (want 2): $*"
-    [ -s "$T/out" ] && fail "stdout not empty: $*"
-    [ "$(wc -l <"$T/err")" -eq 1 ] || fail "stderr not one line: $* -> $(cat "$T/err")"
-}
+. "${MGI_SRC:-.}/tests/cli/lib.sh"
 
 # --- golden output: header and values against eq. (10) and C27 -----------
 "$M" response --model passive --zeta 0.2 --fn 2 --points 7 --f-min 0.2 --f-max 20 >"$T/p.csv" \

@@ -5,18 +5,7 @@
 set -u
 M=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 S=$(cd "${MGI_SRC:-.}" && pwd)
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
-
-bad() {
-    "$M" "$@" >"$T/out" 2>"$T/err"
-    rc=$?
-    [ $rc -eq 2 ] || fail "exit $rc (want 2): $*"
-    [ -s "$T/out" ] && fail "stdout not empty: $*"
-    [ "$(wc -l <"$T/err")" -eq 1 ] || fail "stderr not one line: $* -> $(cat "$T/err")"
-}
+. "${MGI_SRC:-.}/tests/cli/lib.sh"
 
 # --- every example runs; the summary has its keys ------------------------
 for ex in lorentz-1dof magnet-1dof-lab feedforward-1dof shuttle-mix; do

@@ -13,12 +13,8 @@ static const char *const base_ok =
 /* Load text; return the status and the message. */
 static mgi_status load(const char *text, char *msg, size_t n, char *path_out)
 {
-    char path[] = "/tmp/mgi_scn_XXXXXX";
-    int fd = mkstemp(path);
-    assert_true(fd >= 0);
-    FILE *f = fdopen(fd, "w");
-    fputs(text, f);
-    fclose(f);
+    char path[64];
+    mgi_test_temp_file(text, path, sizeof path);
     mgi_axis_setup s;
     mgi_error err = { "" };
     mgi_status st = mgi_scenario_load(path, NULL, &s, &err);

@@ -24,12 +24,8 @@ static void load_example(const char *name, mgi_axis_setup *s)
 
 static void load_text(const char *text, mgi_axis_setup *s)
 {
-    char path[] = "/tmp/mgi_cl_XXXXXX";
-    int fd = mkstemp(path);
-    assert_true(fd >= 0);
-    FILE *f = fdopen(fd, "w");
-    fputs(text, f);
-    fclose(f);
+    char path[64];
+    mgi_test_temp_file(text, path, sizeof path);
     mgi_error err;
     mgi_status st = mgi_scenario_load(path, NULL, s, &err);
     remove(path);

@@ -11,12 +11,7 @@ static char path[64];
 
 static const char *write_cfg(const char *text)
 {
-    snprintf(path, sizeof path, "/tmp/mgi_six_XXXXXX");
-    int fd = mkstemp(path);
-    assert_true(fd >= 0);
-    FILE *f = fdopen(fd, "w");
-    fputs(text, f);
-    fclose(f);
+    mgi_test_temp_file(text, path, sizeof path);
     return path;
 }
 
