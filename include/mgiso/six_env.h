@@ -13,12 +13,17 @@
  * Gravity is a world vector: constant (1 g lab, 0 in orbit) or the Learjet
  * parabola along -z: cruise at 1 g, pull-up, low g, pull-out, 1 g, with
  * raised-cosine blends between segments.
+ *
+ * A measured record may drive the x, y, z translation besides: a record
+ * source of env_source.h (samples joined linearly, integrated exactly,
+ * mean and trends removed), added to the lines and pulses.
  */
 #ifndef MGISO_SIX_ENV_H
 #define MGISO_SIX_ENV_H
 
 #include <stddef.h>
 
+#include "mgiso/env_source.h"
 #include "mgiso/rigid6.h"
 #include "mgiso/status.h"
 
@@ -52,6 +57,7 @@ typedef struct {
     size_t n_lines, n_pulses;
     mgi_six_line line[MGI_SIX_ENV_MAX_LINES];
     mgi_six_pulse pulse[MGI_SIX_ENV_MAX_PULSES];
+    const mgi_env_source *record[3]; /* x y z, m/s^2; NULL: none (not owned) */
     mgi_six_gravity gravity;
 } mgi_six_env_spec;
 
@@ -68,7 +74,12 @@ mgi_status mgi_six_env_add_pulse(mgi_six_env_spec *s, int dof, double amp, doubl
 /* TP-2984 Table I on translational DOF dof (0..2). */
 mgi_status mgi_six_env_add_table1(mgi_six_env_spec *s, int dof, unsigned long seed,
                                   mgi_error *err);
-/* Highest line or pulse frequency, Hz. */
+/* A record source (mgi_env_record_from, m/s^2) on translational DOF dof
+ * (0..2), replacing any record there. The spec only points at it: the
+ * caller keeps it alive while the spec is run and frees it. */
+mgi_status mgi_six_env_set_record(mgi_six_env_spec *s, int dof, const mgi_env_source *rec,
+                                  mgi_error *err);
+/* Highest line, pulse or record frequency (a record: half its rate), Hz. */
 double mgi_six_env_max_freq_hz(const mgi_six_env_spec *s);
 
 /* Gravity at t (world, m/s^2) and the weakest |g| over the profile, g. */

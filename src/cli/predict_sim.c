@@ -1,5 +1,5 @@
 /* Time-domain prediction: the measured record as the base of a simulated
- * 1-DOF isolator (see predict_sim.h). */
+ * 1-DOF or 6-DOF isolator (see predict_sim.h). */
 #include "cli/predict_sim.h"
 
 #include <math.h>
@@ -11,9 +11,13 @@
 #include "mgiso/scenario.h"
 #include "mgiso/sim_axis.h"
 #include "mgiso/six_scenario.h"
+#include "mgiso/six_sim.h"
 #include "mgiso/units.h"
 
 #define CHUNK 1024
+/* 6-DOF scenarios carry no settle time: the first quarter of the span is
+ * left out (orbit-shuttle.cfg forgets its start in ~3 s, docs there). */
+#define SIX_SETTLE_FRACTION 0.25
 
 typedef struct {
     double *t, *a; /* the chosen axis, m/s^2 */
@@ -72,11 +76,6 @@ static int load_setup(const char *cmd, const char *scenario, const axis_buf *b,
     const mgi_scenario_opts opts = { .has_duration = true, .duration_s = b->t[b->n - 1] };
     mgi_env_source rec;
     mgi_error err;
-    /* The 6-DOF base is a sum of sine lines (six_env.h): no record source. */
-    if (mgi_six_scenario_is_sixdof(scenario))
-        return mgi_cli_fail(cmd, "--scenario %s: a 6-DOF scenario cannot take a recorded base "
-                            "yet (accepted: a 1-DOF scenario, e.g. examples/lorentz-1dof.cfg)",
-                            scenario);
     if (mgi_scenario_load(scenario, &opts, setup, &err))
         return mgi_cli_fail(cmd, "%s", err.msg);
     for (size_t i = 0; i < setup->env.n_base; i++)
@@ -94,6 +93,7 @@ static int load_setup(const char *cmd, const char *scenario, const axis_buf *b,
 typedef struct {
     mgi_welch *w;
     double settle_s;
+    int axis; /* 6-DOF: the translation analysed */
     double base[CHUNK], payload[CHUNK];
     size_t n;
 } sampler;
@@ -116,6 +116,55 @@ static void on_sample(void *ctx, const mgi_axis_sample *smp)
         flush(s);
 }
 
+static void on_six_sample(void *ctx, const mgi_six_sample *smp)
+{
+    sampler *s = ctx;
+    if (smp->t_s < s->settle_s)
+        return;
+    s->base[s->n] = smp->base_acc[s->axis];
+    s->payload[s->n++] = smp->payload_acc[s->axis];
+    if (s->n == CHUNK)
+        flush(s);
+}
+
+/* Welch over the n samples the run will give at rate. */
+static int start_welch(const char *cmd, const mgi_rec_opts *o, double rate, size_t n,
+                       mgi_rec_psd *out, sampler *s)
+{
+    mgi_error err;
+    mgi_accel_info at_rate = out->info;
+    at_rate.sample_rate_hz = rate;
+    at_rate.n_samples = n;
+    int rc = mgi_rec_segments(cmd, o, &at_rate, &out->nfft, &out->noverlap);
+    if (rc)
+        return rc;
+    const mgi_welch_config cfg = { 2, out->nfft, out->noverlap, rate, NULL, NULL };
+    return mgi_rec_exit(cmd, mgi_welch_create(&cfg, &s->w, &err), &err);
+}
+
+/* The base's and the payload's PSDs, in g^2/Hz, once the run is over. */
+static int finish_welch(const char *cmd, sampler *s, mgi_rec_psd *out, double **payload)
+{
+    mgi_error err;
+    int rc;
+    flush(s);
+    out->n_freq = mgi_welch_n_freq(s->w);
+    out->df_hz = mgi_welch_df_hz(s->w);
+    out->n_segments = mgi_welch_n_segments(s->w);
+    out->psd_g2hz[3] = malloc(out->n_freq * sizeof(double));
+    *payload = malloc(out->n_freq * sizeof(double));
+    if (!out->psd_g2hz[3] || !*payload)
+        return mgi_cli_runtime(cmd, "out of memory");
+    if ((rc = mgi_rec_exit(cmd, mgi_welch_psd(s->w, 0, out->psd_g2hz[3], &err), &err)) ||
+        (rc = mgi_rec_exit(cmd, mgi_welch_psd(s->w, 1, *payload, &err), &err)))
+        return rc;
+    for (size_t k = 0; k < out->n_freq; k++) {
+        out->psd_g2hz[3][k] /= MGI_G0_M_S2 * MGI_G0_M_S2;
+        (*payload)[k] /= MGI_G0_M_S2 * MGI_G0_M_S2;
+    }
+    return MGI_EXIT_OK;
+}
+
 static int simulate(const char *cmd, const char *scenario, const mgi_rec_opts *o,
                     const mgi_axis_setup *setup, mgi_rec_psd *out, double **payload)
 {
@@ -133,13 +182,7 @@ static int simulate(const char *cmd, const char *scenario, const mgi_rec_opts *o
     const uint64_t total = mgi_axis_sim_total_steps(&sim);
     const double settle_steps = ceil(setup->sim.settle_s * rate);
     const size_t n = total > settle_steps ? (size_t)(total - (uint64_t)settle_steps) : 0;
-    mgi_accel_info at_rate = out->info;
-    at_rate.sample_rate_hz = rate;
-    at_rate.n_samples = n;
-    if ((rc = mgi_rec_segments(cmd, o, &at_rate, &out->nfft, &out->noverlap)))
-        goto out;
-    const mgi_welch_config cfg = { 2, out->nfft, out->noverlap, rate, NULL, NULL };
-    if ((rc = mgi_rec_exit(cmd, mgi_welch_create(&cfg, &s->w, &err), &err)))
+    if ((rc = start_welch(cmd, o, rate, n, out, s)))
         goto out;
     s->settle_s = setup->sim.settle_s;
     sim.on_sample = on_sample;
@@ -149,23 +192,7 @@ static int simulate(const char *cmd, const char *scenario, const mgi_rec_opts *o
                              "went non-finite)", scenario, mgi_sim_driver_time(&sim.drv));
         goto out;
     }
-    flush(s);
-    out->n_freq = mgi_welch_n_freq(s->w);
-    out->df_hz = mgi_welch_df_hz(s->w);
-    out->n_segments = mgi_welch_n_segments(s->w);
-    out->psd_g2hz[3] = malloc(out->n_freq * sizeof(double));
-    *payload = malloc(out->n_freq * sizeof(double));
-    if (!out->psd_g2hz[3] || !*payload) {
-        rc = mgi_cli_runtime(cmd, "out of memory");
-        goto out;
-    }
-    if ((rc = mgi_rec_exit(cmd, mgi_welch_psd(s->w, 0, out->psd_g2hz[3], &err), &err)) ||
-        (rc = mgi_rec_exit(cmd, mgi_welch_psd(s->w, 1, *payload, &err), &err)))
-        goto out;
-    for (size_t k = 0; k < out->n_freq; k++) {
-        out->psd_g2hz[3][k] /= MGI_G0_M_S2 * MGI_G0_M_S2;
-        (*payload)[k] /= MGI_G0_M_S2 * MGI_G0_M_S2;
-    }
+    rc = finish_welch(cmd, s, out, payload);
 out:
     mgi_welch_free(s->w);
     free(s);
@@ -173,14 +200,87 @@ out:
     return rc;
 }
 
-int mgi_predict_sim(const char *cmd, const char *scenario, const mgi_rec_opts *o, int axis,
-                    mgi_rec_psd *out, double **payload, double *rate_hz)
+/* The record's three axes replace the base: lines and pulses (rotations
+ * included) dropped, gravity kept, run for the record's span. */
+static int six_base(const char *cmd, mgi_six_scenario *sc, const axis_buf *b,
+                    mgi_env_source *rec, size_t *n_rec)
+{
+    mgi_error err;
+    mgi_status st = MGI_OK;
+    sc->env.n_lines = sc->env.n_pulses = 0;
+    sc->duration_s = b[0].t[b[0].n - 1];
+    for (int k = 0; k < 3 && !st; k++) {
+        st = mgi_env_record_from(&rec[k], b[k].t, b[k].a, b[k].n, &err);
+        if (!st) {
+            (*n_rec)++;
+            st = mgi_six_env_set_record(&sc->env, k, &rec[k], &err);
+        }
+    }
+    if (!st)
+        st = mgi_six_scenario_check(sc, &err);
+    return st ? mgi_rec_exit(cmd, st, &err) : MGI_EXIT_OK;
+}
+
+/* The 6-DOF closed loop at the controller rate, one translation analysed. */
+static int simulate_six(const char *cmd, const char *scenario, const mgi_rec_opts *o,
+                        const mgi_six_scenario *sc, int axis, mgi_rec_psd *out,
+                        double **payload)
+{
+    mgi_error err;
+    mgi_six_summary sum;
+    sampler *s = calloc(1, sizeof *s);
+    if (!s)
+        return mgi_cli_runtime(cmd, "out of memory");
+    const double rate = (double)sc->ctrl.rate_hz;
+    s->settle_s = SIX_SETTLE_FRACTION * sc->duration_s;
+    s->axis = axis;
+    /* a lower bound on the samples from settle_s on: nfft must not exceed it */
+    const double steps = floor(sc->duration_s * rate) - ceil(s->settle_s * rate) - 1.0;
+    int rc = start_welch(cmd, o, rate, steps > 0.0 ? (size_t)steps : 0, out, s);
+    if (!rc && mgi_six_run(sc, 1, on_six_sample, s, &sum, &err))
+        rc = mgi_cli_runtime(cmd, "%s: the simulation failed: %s", scenario, err.msg);
+    if (!rc)
+        rc = finish_welch(cmd, s, out, payload);
+    mgi_welch_free(s->w);
+    free(s);
+    return rc;
+}
+
+static int predict_six(const char *cmd, const char *scenario, const mgi_rec_opts *o, int axis,
+                       mgi_rec_psd *out, double **payload, double *rate_hz)
+{
+    axis_buf b[3] = { { 0 } };
+    mgi_env_source rec[3];
+    size_t n_rec = 0;
+    mgi_error err;
+    mgi_six_scenario *sc = malloc(sizeof *sc);
+    int rc = sc ? MGI_EXIT_OK : mgi_cli_runtime(cmd, "out of memory");
+    for (int k = 0; k < 3 && !rc; k++)
+        rc = read_axis(cmd, o, k, &b[k], &out->info);
+    if (!rc && mgi_six_scenario_load(scenario, sc, &err))
+        rc = mgi_cli_fail(cmd, "%s", err.msg);
+    if (!rc)
+        rc = six_base(cmd, sc, b, rec, &n_rec);
+    if (!rc) {
+        *rate_hz = (double)sc->ctrl.rate_hz;
+        rc = simulate_six(cmd, scenario, o, sc, axis, out, payload);
+    }
+    for (int k = 0; k < 3; k++) {
+        free(b[k].t);
+        free(b[k].a);
+    }
+    for (size_t k = 0; k < n_rec; k++)
+        mgi_env_source_free(&rec[k]);
+    free(sc);
+    return rc;
+}
+
+static int predict_axis(const char *cmd, const char *scenario, const mgi_rec_opts *o, int axis,
+                        mgi_rec_psd *out, double **payload, double *rate_hz)
 {
     axis_buf b = { 0 };
     mgi_axis_setup setup;
-    memset(out, 0, sizeof *out);
     memset(&setup, 0, sizeof setup);
-    *payload = NULL;
     int rc = read_axis(cmd, o, axis, &b, &out->info);
     bool loaded = false;
     if (!rc) {
@@ -195,6 +295,17 @@ int mgi_predict_sim(const char *cmd, const char *scenario, const mgi_rec_opts *o
     }
     if (loaded)
         mgi_axis_setup_free(&setup);
+    return rc;
+}
+
+int mgi_predict_sim(const char *cmd, const char *scenario, const mgi_rec_opts *o, int axis,
+                    mgi_rec_psd *out, double **payload, double *rate_hz)
+{
+    memset(out, 0, sizeof *out);
+    *payload = NULL;
+    int rc = mgi_six_scenario_is_sixdof(scenario)
+                 ? predict_six(cmd, scenario, o, axis, out, payload, rate_hz)
+                 : predict_axis(cmd, scenario, o, axis, out, payload, rate_hz);
     if (rc) {
         mgi_rec_psd_free(out);
         free(*payload);

@@ -112,9 +112,24 @@ mgi_status mgi_six_env_add_table1(mgi_six_env_spec *s, int dof, unsigned long se
     return st;
 }
 
+mgi_status mgi_six_env_set_record(mgi_six_env_spec *s, int dof, const mgi_env_source *rec,
+                                  mgi_error *err)
+{
+    if (dof < 0 || dof > 2)
+        return mgi_error_set(err, MGI_EINVAL, "a recorded base applies to x, y or z (got dof %d)",
+                             dof);
+    if (!rec || rec->kind != MGI_ENV_RECORD)
+        return mgi_error_set(err, MGI_EINVAL, "recorded base on dof %d: not a record source", dof);
+    s->record[dof] = rec;
+    return MGI_OK;
+}
+
 double mgi_six_env_max_freq_hz(const mgi_six_env_spec *s)
 {
     double f = 0.0;
+    for (int k = 0; k < 3; k++)
+        if (s->record[k])
+            f = fmax(f, mgi_env_source_max_hz(s->record[k]));
     for (size_t k = 0; k < s->n_lines; k++)
         f = fmax(f, s->line[k].freq_hz);
     for (size_t k = 0; k < s->n_pulses; k++)
@@ -236,6 +251,18 @@ static inline void add_dof(mgi_six_base_motion *m, int dof, double a, double v, 
     }
 }
 
+/* The records' exact a, v, x at t: nothing when there is none, so a spec
+ * without one is evaluated as before, bit for bit. */
+static void add_records(const mgi_six_env_spec *s, double t, mgi_six_base_motion *m)
+{
+    for (int k = 0; k < 3; k++) {
+        if (!s->record[k])
+            continue;
+        double v, x, a = mgi_env_source_eval(s->record[k], t, &v, &x);
+        add_dof(m, k, a, v, x);
+    }
+}
+
 void mgi_six_env_eval(const mgi_six_env *e, int stage, mgi_six_base_motion *m)
 {
     memset(m, 0, sizeof *m);
@@ -254,6 +281,7 @@ void mgi_six_env_eval(const mgi_six_env *e, int stage, mgi_six_base_motion *m)
         pulse_at(&e->spec->pulse[k], t, &a, &v, &x);
         add_dof(m, e->spec->pulse[k].dof, a, v, x);
     }
+    add_records(e->spec, t, m);
 }
 
 void mgi_six_env_eval_at(const mgi_six_env_spec *s, double t, mgi_six_base_motion *m)
@@ -270,6 +298,7 @@ void mgi_six_env_eval_at(const mgi_six_env_spec *s, double t, mgi_six_base_motio
         pulse_at(&s->pulse[k], t, &a, &v, &x);
         add_dof(m, s->pulse[k].dof, a, v, x);
     }
+    add_records(s, t, m);
 }
 
 void mgi_six_env_advance(mgi_six_env *e)
