@@ -175,7 +175,9 @@ paste -d, "$T/pm.csv" "$T/ps.csv" | awk -F, 'NR > 1 && $2 >= 0.2 && $2 <= 8 { n+
     if (b < 0.99 || b > 1.01) { print "base", $2, b; bad = 1 }
     if (r < 0.94 || r > 1.06) { print "ratio", $2, r; bad = 1 }
 } END { if (n < 10) bad = 1; exit bad }' || fail "scenario vs model"
-bad 2 predict "$F" --scenario "$S/examples/lab-isolation.cfg"   # 6-DOF: no recorded base
+# 6-DOF scenarios take the record as their base now (tests/cli/test_predict_sixdof.sh).
+"$M" predict "$F" --scenario "$S/examples/lab-isolation.cfg" --axis x >/dev/null \
+    || fail "predict --scenario 6-DOF"
 "$M" predict "$F" --scenario "$S/examples/lorentz-1dof.cfg" --axis z --psd >"$T/pz.csv" \
     || fail "predict --scenario --psd"
 awk -F, 'NR > 1 && $2 > 0 { r = sqrt($4 / $2); if ((($3 - r) / r)^2 > 1e-12) bad = 1 }
