@@ -76,6 +76,8 @@ typedef struct {
     void *excite_ctx;
     gsl_rng *rng;         /* sensor noise, seeded */
     mgi_adc_state adc_gap, adc_base, adc_payload;
+    unsigned adc_ideal;   /* bit per converter (gap, base, payload) with no noise,
+                           * bits or failure: set by reset from p */
     mgi_stop_state stop_state;
 } mgi_plant_axis;
 
@@ -92,7 +94,8 @@ mgi_status mgi_plant_axis_init(mgi_plant_axis *pl, const mgi_plant_axis_params *
 void mgi_plant_axis_free(mgi_plant_axis *pl);
 /* Initial state (dim values): x0 at rest, currents and filters settled. */
 void mgi_plant_axis_initial(const mgi_plant_axis *pl, double *y0);
-/* Reseed the noise and clear the sensor, stop and ADC history. */
+/* Reseed the noise and clear the sensor, stop and ADC history (and take
+ * in any change to the converters' settings in pl->p). */
 void mgi_plant_axis_reset(mgi_plant_axis *pl, unsigned long seed);
 
 /* The system function (an mgi_sim_deriv_fn); params is the mgi_plant_axis. */
@@ -102,8 +105,20 @@ int mgi_plant_axis_deriv(double t, const double *y, double *dydt, void *params);
 typedef int (*mgi_plant_axis_fn)(double t, const double *y, double *dydt, void *params);
 mgi_plant_axis_fn mgi_plant_axis_function(const mgi_plant_axis *pl);
 
+/* One classical RK4 step of h from t, in place, for a plant with no
+ * states beyond x and x' (dim 2; else MGI_EINVAL): the same arithmetic as
+ * mgi_sim_rk4 on mgi_plant_axis_function, with the derivative inlined and
+ * the state-free terms evaluated once per time. 0, or MGI_ENUMERIC (y
+ * untouched) if a stage's x'' is not finite. */
+int mgi_plant_axis_rk4_minimal(const mgi_plant_axis *pl, double t, double h, double *y);
 /* Coil currents now (states, or the clipped held commands). */
-void mgi_plant_axis_currents(const mgi_plant_axis *pl, const double *y, double *i_a);
+static inline void mgi_plant_axis_currents(const mgi_plant_axis *pl, const double *y,
+                                           double *i_a)
+{
+    for (unsigned k = 0; k < pl->n_coils; k++)
+        i_a[k] = pl->i_cur != MGI_PLANT_ABSENT ? y[pl->i_cur + k]
+                                               : mgi_plant_actuator_clip(&pl->p.act, pl->u[k]);
+}
 /* Inertial payload acceleration x'' + a_b at (t, y), and a_b itself. */
 double mgi_plant_axis_payload_accel(const mgi_plant_axis *pl, double t, const double *y,
                                     double *base_accel_m_s2);
@@ -115,7 +130,15 @@ void mgi_plant_axis_read(mgi_plant_axis *pl, double t, const double *y,
 void mgi_plant_axis_read_at(mgi_plant_axis *pl, double t, const double *y,
                             double payload_accel_m_s2, double base_accel_m_s2,
                             mgi_plant_axis_reading *out);
-/* After each plant step: contact bookkeeping. */
-void mgi_plant_axis_observe(mgi_plant_axis *pl, const double *y);
+/* Both at once, in one call: the sensors at (t, y) into *out; returns the
+ * payload's inertial acceleration and sets *base_accel_m_s2 (what a
+ * closed-loop simulation records beside the readings). */
+double mgi_plant_axis_sample(mgi_plant_axis *pl, double t, const double *y,
+                             mgi_plant_axis_reading *out, double *base_accel_m_s2);
+/* After each plant step: contact bookkeeping (inline: every plant step). */
+static inline void mgi_plant_axis_observe(mgi_plant_axis *pl, const double *y)
+{
+    mgi_stop_observe(&pl->p.stop, &pl->stop_state, y[0]);
+}
 
 #endif
