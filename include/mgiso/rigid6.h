@@ -63,7 +63,14 @@ typedef struct {
      * layout must not change after init). */
     size_t n_mag;
     double mag_dir[MGI_SIX_MAX_MAGNETS][3], mag_kappa[MGI_SIX_MAX_MAGNETS];
-    double mass_kg, inertia[3][3];
+    /* The same grouped by armature point (magnets point_end[k-1] ..
+     * point_end[k] - 1 pull at point k), for the derivative; hot_src: the
+     * layout index. */
+    size_t point_end[MGI_RIGID6_MAX_POINTS];
+    int hot_src[MGI_SIX_MAX_MAGNETS];
+    double hot_dir[MGI_SIX_MAX_MAGNETS][3], hot_c0[MGI_SIX_MAX_MAGNETS];
+    double hot_kappa[MGI_SIX_MAX_MAGNETS];
+    double mass_kg, inv_mass, inertia[3][3];
     double inv_inertia[3][3];
     double umb_k[6][6], umb_c[6][6]; /* on [dr; dtheta] in base axes */
     bool has_umbilical;

@@ -265,7 +265,8 @@ static void add_records(const mgi_six_env_spec *s, double t, mgi_six_base_motion
 
 void mgi_six_env_eval(const mgi_six_env *e, int stage, mgi_six_base_motion *m)
 {
-    memset(m, 0, sizeof *m);
+    static const mgi_six_base_motion still; /* all zero */
+    *m = still; /* inline stores, not a memset call */
     for (size_t k = 0; k < e->n; k++) {
         const mgi_six_phasor *p = &e->ph[k];
         double c = p->c, s = p->s;
@@ -275,13 +276,16 @@ void mgi_six_env_eval(const mgi_six_env *e, int stage, mgi_six_base_motion *m)
             c = p->c * p->cf - p->s * p->sf, s = p->s * p->cf + p->c * p->sf;
         add_dof(m, p->dof, p->amp * c, p->vel_amp * s, -p->pos_amp * c);
     }
+    const mgi_six_env_spec *sp = e->spec;
+    if (!sp->n_pulses && !sp->record[0] && !sp->record[1] && !sp->record[2])
+        return; /* lines only: the common case */
     double t = e->t + 0.5 * e->dt * stage;
-    for (size_t k = 0; k < e->spec->n_pulses; k++) {
+    for (size_t k = 0; k < sp->n_pulses; k++) {
         double a, v, x;
-        pulse_at(&e->spec->pulse[k], t, &a, &v, &x);
-        add_dof(m, e->spec->pulse[k].dof, a, v, x);
+        pulse_at(&sp->pulse[k], t, &a, &v, &x);
+        add_dof(m, sp->pulse[k].dof, a, v, x);
     }
-    add_records(e->spec, t, m);
+    add_records(sp, t, m);
 }
 
 void mgi_six_env_eval_at(const mgi_six_env_spec *s, double t, mgi_six_base_motion *m)

@@ -71,16 +71,17 @@ void mgi_rotvec_to_rot(const double v[3], double r[3][3])
 
 void mgi_rigid6_base_prepare(const mgi_six_base_motion *m, mgi_rigid6_base *b)
 {
-    memcpy(b->pos_m, m->pos_m, sizeof b->pos_m);
-    memcpy(b->vel_m_s, m->vel_m_s, sizeof b->vel_m_s);
-    memcpy(b->angvel_rad_s, m->angvel_rad_s, sizeof b->angvel_rad_s);
+    for (int k = 0; k < 3; k++) /* element copies: memcpy calls here cost more */
+        b->pos_m[k] = m->pos_m[k], b->vel_m_s[k] = m->vel_m_s[k],
+        b->angvel_rad_s[k] = m->angvel_rad_s[k];
     b->level = m->rot_rad[0] == 0.0 && m->rot_rad[1] == 0.0 && m->rot_rad[2] == 0.0;
-    if (b->level) { /* what the rotation vector 0 gives, without the sqrt */
-        static const double eye[3][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
-        memcpy(b->rot, eye, sizeof b->rot);
-    } else {
+    if (!b->level) {
         mgi_rotvec_to_rot(m->rot_rad, b->rot);
+        return;
     }
+    for (int i = 0; i < 3; i++) /* what the rotation vector 0 gives, without the sqrt */
+        for (int j = 0; j < 3; j++)
+            b->rot[i][j] = i == j ? 1.0 : 0.0;
 }
 
 static mgi_status invert_inertia(const double in[3][3], double out[3][3], mgi_error *err)
@@ -139,7 +140,20 @@ mgi_status mgi_rigid6_init(mgi_rigid6 *p, const mgi_six_layout *l, const double 
         p->mag_kappa[j] = m->kappa_n_m2_per_a2;
     }
     p->n_mag = l->n_magnets;
+    size_t n = 0; /* the magnets grouped by armature point */
+    for (size_t k = 0; k < p->n_points; k++) {
+        for (size_t j = 0; j < l->n_magnets; j++) {
+            if ((size_t)p->mag_point[j] != k)
+                continue;
+            p->hot_src[n] = (int)j;
+            memcpy(p->hot_dir[n], p->mag_dir[j], sizeof p->hot_dir[n]);
+            p->hot_c0[n] = p->mag_c0[j];
+            p->hot_kappa[n++] = p->mag_kappa[j];
+        }
+        p->point_end[k] = n;
+    }
     p->mass_kg = l->mass_kg;
+    p->inv_mass = 1.0 / l->mass_kg;
     memcpy(p->inertia, l->inertia_kg_m2, sizeof p->inertia);
     p->min_gap_m = 1e-5;
     return MGI_OK;
@@ -207,23 +221,27 @@ static inline double gap_of(const mgi_rigid6 *p, const pose_cache *c, size_t j)
 }
 
 /* Force and torque (base axes) of the magnets; kc2 = kappa i^2 per magnet
- * (constant over a hold interval, so the caller forms it once). */
+ * (constant over a hold interval, so the caller forms it once). Magnets
+ * are grouped by armature point at init: each point's force is summed in
+ * registers and crossed with its arm once. */
 static inline void magnet_forces(const mgi_rigid6 *p, const pose_cache *c, const double *kc2,
                                  double force[3], double torque[3])
 {
-    double fp[MGI_RIGID6_MAX_POINTS][3];
-    for (size_t k = 0; k < p->n_points; k++) /* not the whole array: it is hot */
-        fp[k][0] = fp[k][1] = fp[k][2] = 0.0;
-    for (size_t j = 0; j < p->n_mag; j++) {
-        double h = gap_of(p, c, j);
-        h = h > p->min_gap_m ? h : p->min_gap_m;
-        double fm = kc2[j] / (h * h);
-        double *f = fp[p->mag_point[j]];
-        const double *d = p->mag_dir[j];
-        f[0] += fm * d[0], f[1] += fm * d[1], f[2] += fm * d[2];
+    double hmin = p->min_gap_m;
+    size_t j = 0;
+    for (size_t k = 0; k < p->n_points; k++) {
+        const double *pt = c->pt[k];
+        double x = 0.0, y = 0.0, z = 0.0;
+        for (size_t end = p->point_end[k]; j < end; j++) {
+            const double *d = p->hot_dir[j];
+            double h = p->hot_c0[j] - d[0] * pt[0] - d[1] * pt[1] - d[2] * pt[2];
+            h = h > hmin ? h : hmin;
+            double fm = kc2[j] / (h * h);
+            x += fm * d[0], y += fm * d[1], z += fm * d[2];
+        }
+        const double f[3] = { x, y, z };
+        apply(f, c->arm[k], force, torque);
     }
-    for (size_t k = 0; k < p->n_points; k++)
-        apply(fp[k], c->arm[k], force, torque);
 }
 
 /* Push of a stop (>= 0) at excursion d with rate dd along its axis. */
@@ -344,14 +362,17 @@ static inline void deriv_kc2(const mgi_rigid6 *p, const mgi_rigid6_state *s,
     ds[5] = 0.5 * (q[0] * w[1] + q[3] * w[0] - q[1] * w[2]);
     ds[6] = 0.5 * (q[0] * w[2] + q[1] * w[1] - q[2] * w[0]);
     for (int k = 0; k < 3; k++)
-        ds[7 + k] = fw[k] / p->mass_kg + g[k];
+        ds[7 + k] = fw[k] * p->inv_mass + g[k];
     matvec(p->inv_inertia, tbody, ds + 10);
 }
 
+/* kappa i^2 per magnet, in the order of magnet_forces. */
 static void kappa_i2(const mgi_rigid6 *p, const double *current_a, double *kc2)
 {
-    for (size_t j = 0; j < p->n_mag; j++)
-        kc2[j] = p->mag_kappa[j] * current_a[j] * current_a[j];
+    for (size_t j = 0; j < p->n_mag; j++) {
+        double i = current_a[p->hot_src[j]];
+        kc2[j] = p->hot_kappa[j] * i * i;
+    }
 }
 
 void mgi_rigid6_deriv(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
@@ -404,8 +425,9 @@ void mgi_rigid6_rk4_cached(const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_r
     for (int i = 0; i < 13; i++)
         y[i] += h6 * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i]);
     double n = sqrt(s->q[0] * s->q[0] + s->q[1] * s->q[1] + s->q[2] * s->q[2] + s->q[3] * s->q[3]);
+    double rn = 1.0 / n;
     for (int i = 0; i < 4; i++)
-        s->q[i] /= n;
+        s->q[i] *= rn;
 }
 
 void mgi_rigid6_measure(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,

@@ -225,19 +225,21 @@ static void gap_stats(run_ctx *r, mgi_six_summary *sum, double t)
         sum->max_gap_error_m = maxd(sum->max_gap_error_m, worst);
 }
 
-/* What the summary needs every step: forces, accelerations (the gaps
- * are measured already). */
+/* What the summary needs every step: the accelerations (the gaps are
+ * measured already); currents and forces only for a sample handed out. */
 static void record(run_ctx *r, const double *v_old, const double *w_old, const double *w_new,
-                   double dt, double t)
+                   double rate_hz, double t, bool handed_out)
 {
     mgi_six_sample *s = &r->smp;
     s->t_s = t;
     for (int k = 0; k < 3; k++) {
-        s->payload_acc[k] = (r->x.v[k] - v_old[k]) / dt;
-        s->payload_acc[3 + k] = (w_new[k] - w_old[k]) / dt;
+        s->payload_acc[k] = (r->x.v[k] - v_old[k]) * rate_hz;
+        s->payload_acc[3 + k] = (w_new[k] - w_old[k]) * rate_hz;
         s->base_acc[k] = r->m0->acc_m_s2[k];
         s->base_acc[3 + k] = r->m0->angacc_rad_s2[k];
     }
+    if (!handed_out)
+        return;
     size_t nm = r->plant.n_mag;
     double hmin = r->plant.min_gap_m;
     s->n_mag = nm;
@@ -331,9 +333,13 @@ static void control(run_ctx *r, double *disp)
     double acc[MGI_SIX_MAX_CHANNELS], yg[MGI_SIX_MAX_CHANNELS], ya[MGI_SIX_MAX_CHANNELS];
     mgi_real gin[MGI_SIX_MAX_CHANNELS], ain[MGI_SIX_MAX_CHANNELS];
     mgi_six_accel_truth(&sc->layout, r->m0, r->b0, r->g, acc);
-    mgi_six_sensors_sample(&r->sens, disp, acc, yg, ya);
+    const double *gs = disp, *as = acc; /* ideal sensors: the truth itself */
+    if (!r->sens.ideal) {
+        mgi_six_sensors_sample(&r->sens, disp, acc, yg, ya);
+        gs = yg, as = ya;
+    }
     for (size_t c = 0; c < nch; c++)
-        gin[c] = (mgi_real)yg[c], ain[c] = (mgi_real)ya[c];
+        gin[c] = (mgi_real)gs[c], ain[c] = (mgi_real)as[c];
     mgi_real pin[MGI_SIX_MAX_CHANNELS], *pa = NULL;
     if (sc->sensors.payload_accel_on) {
         double pt[MGI_SIX_MAX_CHANNELS], pm[MGI_SIX_MAX_CHANNELS];
@@ -422,11 +428,12 @@ mgi_status mgi_six_run(const mgi_six_scenario *sc, size_t decimate, mgi_six_samp
         mgi_six_gravity_at(&sc->env.gravity, t, r->g);
         track_contacts(r, disp, sum, t);
         control(r, disp);
-        memcpy(v_old, r->x.v, sizeof v_old);
-        memcpy(w_old, w_new, sizeof w_old);
+        for (int k = 0; k < 3; k++)
+            v_old[k] = r->x.v[k], w_old[k] = w_new[k];
         advance_plant(r, h);
         measure(r, r->smp.gap_m, disp, w_new);
-        record(r, v_old, w_old, w_new, dt, t + dt);
+        bool hand_out = cb && decimate > 0 && (size_t)i % decimate == 0;
+        record(r, v_old, w_old, w_new, (double)sc->ctrl.rate_hz, t + dt, hand_out);
         gap_stats(r, sum, t + dt);
         rms_accumulate(r, t + dt);
         double qn = sqrt(r->x.q[0] * r->x.q[0] + r->x.q[1] * r->x.q[1] + r->x.q[2] * r->x.q[2] +
@@ -442,7 +449,7 @@ mgi_status mgi_six_run(const mgi_six_scenario *sc, size_t decimate, mgi_six_samp
             st = mgi_error_set(err, MGI_ENUMERIC, "6-DOF state became non-finite at t = %g s", t);
             goto done;
         }
-        if (cb && decimate > 0 && (size_t)i % decimate == 0) {
+        if (hand_out) {
             record_pose(r);
             cb(ctx, &r->smp);
         }
