@@ -70,6 +70,10 @@ typedef struct {
     int hot_src[MGI_SIX_MAX_MAGNETS];
     double hot_dir[MGI_SIX_MAX_MAGNETS][3], hot_c0[MGI_SIX_MAX_MAGNETS];
     double hot_kappa[MGI_SIX_MAX_MAGNETS];
+    /* The sites are all the points, in order, each with the same number of
+     * magnets: their counts (the step has versions for the named
+     * layouts), else 0. */
+    size_t uniform_points, uniform_per_point;
     double mass_kg, inv_mass, inertia[3][3];
     double inv_inertia[3][3];
     double umb_k[6][6], umb_c[6][6]; /* on [dr; dtheta] in base axes */

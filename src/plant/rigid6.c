@@ -152,6 +152,14 @@ mgi_status mgi_rigid6_init(mgi_rigid6 *p, const mgi_six_layout *l, const double 
         }
         p->point_end[k] = n;
     }
+    /* Uniform: the sites are all the points, each with the same number of
+     * magnets (the named layouts), for the specialised step. */
+    size_t per = l->n_sites ? l->n_magnets / l->n_sites : 0;
+    bool uniform = p->n_points == l->n_sites && per > 0;
+    for (size_t k = 0; uniform && k < p->n_points; k++)
+        uniform = p->point_end[k] == (k + 1) * per && p->site_point[k] == (int)k;
+    p->uniform_points = uniform ? p->n_points : 0;
+    p->uniform_per_point = uniform ? per : 0;
     p->mass_kg = l->mass_kg;
     p->inv_mass = 1.0 / l->mass_kg;
     memcpy(p->inertia, l->inertia_kg_m2, sizeof p->inertia);
@@ -180,8 +188,12 @@ void mgi_rigid6_state_nominal(const mgi_rigid6_base *b, mgi_rigid6_state *s)
 
 typedef mgi_rigid6_pose_cache pose_cache;
 
-static inline void pose_prepare(const mgi_rigid6 *p, const mgi_rigid6_state *s,
-                                const mgi_rigid6_base *b, pose_cache *c)
+/* np: the number of body points when the caller knows it at compile
+ * time (a specialised step, below), else 0. */
+__attribute__((always_inline)) static inline void pose_points(const mgi_rigid6 *p,
+                                                              const mgi_rigid6_state *s,
+                                                              const mgi_rigid6_base *b,
+                                                              pose_cache *c, size_t np)
 {
     quat_to_rot(s->q, c->rot);
     double dr[3] = { s->r[0] - b->pos_m[0], s->r[1] - b->pos_m[1], s->r[2] - b->pos_m[2] };
@@ -197,12 +209,20 @@ static inline void pose_prepare(const mgi_rigid6 *p, const mgi_rigid6_state *s,
         mattvec(b->rot, dr, c->r_b);
     }
     double rb0 = c->r_b[0], rb1 = c->r_b[1], rb2 = c->r_b[2];
-    for (size_t k = 0; k < p->n_points; k++) {
+    np = np ? np : p->n_points;
+#pragma GCC unroll 4
+    for (size_t k = 0; k < np; k++) {
         double a[3];
         matvec(c->rrel, p->point[k], a);
         c->arm[k][0] = a[0], c->arm[k][1] = a[1], c->arm[k][2] = a[2];
         c->pt[k][0] = rb0 + a[0], c->pt[k][1] = rb1 + a[1], c->pt[k][2] = rb2 + a[2];
     }
+}
+
+static void pose_prepare(const mgi_rigid6 *p, const mgi_rigid6_state *s,
+                         const mgi_rigid6_base *b, pose_cache *c)
+{
+    pose_points(p, s, b, c, 0);
 }
 
 static inline void apply(const double f[3], const double arm[3], double force[3],
@@ -224,15 +244,23 @@ static inline double gap_of(const mgi_rigid6 *p, const pose_cache *c, size_t j)
  * (constant over a hold interval, so the caller forms it once). Magnets
  * are grouped by armature point at init: each point's force is summed in
  * registers and crossed with its arm once. */
-static inline void magnet_forces(const mgi_rigid6 *p, const pose_cache *c, const double *kc2,
-                                 double force[3], double torque[3])
+__attribute__((always_inline)) static inline void magnet_forces(const mgi_rigid6 *p,
+                                                                const pose_cache *c,
+                                                                const double *kc2,
+                                                                double force[3],
+                                                                double torque[3], size_t np,
+                                                                size_t per)
 {
     double hmin = p->min_gap_m;
-    size_t j = 0;
-    for (size_t k = 0; k < p->n_points; k++) {
+    size_t n_pts = np ? np : p->n_points;
+#pragma GCC unroll 4
+    for (size_t k = 0; k < n_pts; k++) {
         const double *pt = c->pt[k];
         double x = 0.0, y = 0.0, z = 0.0;
-        for (size_t end = p->point_end[k]; j < end; j++) {
+        size_t lo = np ? k * per : (k ? p->point_end[k - 1] : 0);
+        size_t hi = np ? lo + per : p->point_end[k];
+#pragma GCC unroll 4
+        for (size_t j = lo; j < hi; j++) {
             const double *d = p->hot_dir[j];
             double h = p->hot_c0[j] - d[0] * pt[0] - d[1] * pt[1] - d[2] * pt[2];
             h = h > hmin ? h : hmin;
@@ -294,13 +322,18 @@ __attribute__((noinline)) static void site_stops(const mgi_rigid6 *p, const mgi_
     }
 }
 
-static inline void stop_forces(const mgi_rigid6 *p, const mgi_rigid6_state *s,
-                               const mgi_rigid6_base *b, const pose_cache *c, double force[3],
-                               double torque[3])
+__attribute__((always_inline)) static inline void stop_forces(const mgi_rigid6 *p,
+                                                              const mgi_rigid6_state *s,
+                                                              const mgi_rigid6_base *b,
+                                                              const pose_cache *c,
+                                                              double force[3], double torque[3],
+                                                              size_t ns)
 {
     const mgi_six_layout *l = p->layout;
     double lim = 0.5 * l->stroke_m;
-    for (size_t si = 0; si < l->n_sites; si++) {
+    ns = ns ? ns : l->n_sites;
+#pragma GCC unroll 4
+    for (size_t si = 0; si < ns; si++) {
         const double *pt = c->pt[p->site_point[si]], *pos = l->site[si].pos_m;
         double rel[3] = { pt[0] - pos[0], pt[1] - pos[1], pt[2] - pos[2] };
         if (dot3(rel, rel) > lim * lim) /* else |axis . rel| <= |rel|: no contact */
@@ -334,14 +367,18 @@ __attribute__((noinline)) static void umbilical(const mgi_rigid6 *p, const mgi_r
     }
 }
 
-/* The derivative with kc2 = kappa i^2 per magnet already formed. */
-static inline void deriv_kc2(const mgi_rigid6 *p, const mgi_rigid6_state *s,
-                             const mgi_rigid6_base *b, const pose_cache *c, const double *kc2,
-                             const double g[3], double *ds)
+/* The derivative with kc2 = kappa i^2 per magnet already formed; np, per:
+ * see rk4_step. */
+__attribute__((always_inline)) static inline void deriv_kc2(const mgi_rigid6 *p,
+                                                            const mgi_rigid6_state *s,
+                                                            const mgi_rigid6_base *b,
+                                                            const pose_cache *c,
+                                                            const double *kc2, const double g[3],
+                                                            double *ds, size_t np, size_t per)
 {
     double fb[3] = { 0, 0, 0 }, tb[3] = { 0, 0, 0 }; /* base axes, about the CG */
-    magnet_forces(p, c, kc2, fb, tb);
-    stop_forces(p, s, b, c, fb, tb);
+    magnet_forces(p, c, kc2, fb, tb, np, per);
+    stop_forces(p, s, b, c, fb, tb, np);
     if (p->has_umbilical)
         umbilical(p, s, b, c, fb, tb);
     double fw[3], tbody[3], iw[3], gyro[3];
@@ -382,7 +419,7 @@ void mgi_rigid6_deriv(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_
     pose_cache c;
     kappa_i2(p, current_a, kc2);
     pose_prepare(p, s, b, &c);
-    deriv_kc2(p, s, b, &c, kc2, g, ds);
+    deriv_kc2(p, s, b, &c, kc2, g, ds, 0, 0);
 }
 
 void mgi_rigid6_rk4(const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_rigid6_base *b0,
@@ -394,10 +431,14 @@ void mgi_rigid6_rk4(const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_rigid6_b
     mgi_rigid6_rk4_cached(p, s, &c0, b0, bh, b1, current_a, g, dt);
 }
 
-void mgi_rigid6_rk4_cached(const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_rigid6_pose_cache *c0,
-                           const mgi_rigid6_base *b0, const mgi_rigid6_base *bh,
-                           const mgi_rigid6_base *b1, const double *current_a, const double g[3],
-                           double dt)
+/* One step. np > 0: the layout has np body points, the first np sites,
+ * with per magnets each (rigid6.h), so that every loop of the derivative
+ * has a trip count known at compile time and unrolls into registers;
+ * np = 0: any layout. */
+__attribute__((always_inline)) static inline void rk4_step(
+    const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_rigid6_pose_cache *c0,
+    const mgi_rigid6_base *b0, const mgi_rigid6_base *bh, const mgi_rigid6_base *b1,
+    const double *current_a, const double g[3], double dt, size_t np, size_t per)
 {
     /* Stage i at base[i], from s + step[i] k_(i-1); one call site, so the
      * derivative inlines once. The 13-element loops are unrolled: -O2
@@ -407,7 +448,7 @@ void mgi_rigid6_rk4_cached(const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_r
     double k[4][13], kc2[MGI_SIX_MAX_MAGNETS];
     kappa_i2(p, current_a, kc2);
     const double *x = s->r; /* the struct is 13 contiguous doubles */
-    deriv_kc2(p, s, b0, c0, kc2, g, k[0]);
+    deriv_kc2(p, s, b0, c0, kc2, g, k[0], np, per);
     mgi_rigid6_state t;
     pose_cache c;
     double *tx = t.r;
@@ -417,8 +458,8 @@ void mgi_rigid6_rk4_cached(const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_r
 #pragma GCC unroll 13
         for (int i = 0; i < 13; i++)
             tx[i] = x[i] + hs * kp[i];
-        pose_prepare(p, &t, base[st], &c);
-        deriv_kc2(p, &t, base[st], &c, kc2, g, k[st]);
+        pose_points(p, &t, base[st], &c, np);
+        deriv_kc2(p, &t, base[st], &c, kc2, g, k[st], np, per);
     }
     double *y = s->r, h6 = dt / 6.0;
 #pragma GCC unroll 13
@@ -428,6 +469,19 @@ void mgi_rigid6_rk4_cached(const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_r
     double rn = 1.0 / n;
     for (int i = 0; i < 4; i++)
         s->q[i] *= rn;
+}
+
+void mgi_rigid6_rk4_cached(const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_rigid6_pose_cache *c0,
+                           const mgi_rigid6_base *b0, const mgi_rigid6_base *bh,
+                           const mgi_rigid6_base *b1, const double *current_a, const double g[3],
+                           double dt)
+{
+    if (p->uniform_points == 3 && p->uniform_per_point == 3) /* prototype-9 */
+        rk4_step(p, s, c0, b0, bh, b1, current_a, g, dt, 3, 3);
+    else if (p->uniform_points == 3 && p->uniform_per_point == 4) /* push-pull-12 */
+        rk4_step(p, s, c0, b0, bh, b1, current_a, g, dt, 3, 4);
+    else
+        rk4_step(p, s, c0, b0, bh, b1, current_a, g, dt, 0, 0);
 }
 
 void mgi_rigid6_measure(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,

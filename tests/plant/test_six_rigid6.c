@@ -197,12 +197,77 @@ static void umbilical_spring(void **state)
     assert_close(ds[9], -1000.0 * 0.001 / 20.0, 1e-12, 0);
 }
 
+/* The classical RK4 formula, written here on the public derivative. */
+static void reference_rk4(const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_rigid6_base *b,
+                          const double *cur, const double g[3], double h)
+{
+    double k[4][13], x0[13], xt[13];
+    const double frac[4] = { 0.0, 0.5, 0.5, 1.0 };
+    memcpy(x0, s, sizeof x0);
+    for (int st = 0; st < 4; st++) {
+        mgi_rigid6_state t;
+        for (int i = 0; i < 13; i++)
+            xt[i] = st ? x0[i] + frac[st] * h * k[st - 1][i] : x0[i];
+        memcpy(&t, xt, sizeof xt);
+        mgi_rigid6_deriv(p, &t, b, cur, g, k[st]);
+    }
+    for (int i = 0; i < 13; i++)
+        x0[i] += h / 6.0 * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i]);
+    memcpy(s, x0, sizeof x0);
+    double n = sqrt(s->q[0] * s->q[0] + s->q[1] * s->q[1] + s->q[2] * s->q[2] + s->q[3] * s->q[3]);
+    for (int i = 0; i < 4; i++)
+        s->q[i] /= n;
+}
+
+/* The step has versions specialised to the named layouts' shapes (and
+ * the generic one for the rest, here prototype-9 with its magnets listed
+ * in another order). Each must be RK4 on the derivative: 200 steps of a
+ * tumbling, translating payload pressed into a stop, with unequal
+ * currents, against the formula above, each step from the same state. */
+static void step_is_rk4_on_every_layout(void **state)
+{
+    (void)state;
+    for (int kind = 0; kind < 3; kind++) {
+        mgi_six_layout l;
+        mgi_rigid6 p;
+        mgi_rigid6_base b;
+        mgi_rigid6_state s, r;
+        mgi_error err;
+        setup(kind == 1 ? MGI_SIX_PUSH_PULL_12 : MGI_SIX_PROTOTYPE_9, &l, &p);
+        if (kind == 2) { /* swap two magnets: no longer grouped by site in order */
+            mgi_six_magnet m = l.mag[0];
+            l.mag[0] = l.mag[4], l.mag[4] = m;
+            assert_int_equal(mgi_rigid6_init(&p, &l, NULL, NULL, &err), MGI_OK);
+        }
+        still_base(&b);
+        mgi_rigid6_state_nominal(&b, &s);
+        s.r[0] = 0.0036, s.r[2] = -0.002; /* x into the stops */
+        s.v[1] = 0.01, s.w[0] = 0.05, s.w[2] = -0.08;
+        double cur[12];
+        for (size_t j = 0; j < l.n_magnets; j++)
+            cur[j] = 1.0 + 0.15 * (double)j;
+        double worst = 0.0;
+        for (int n = 0; n < 200; n++) { /* step by step from the same state */
+            r = s;
+            mgi_rigid6_rk4(&p, &s, &b, &b, &b, cur, g1, 2e-4);
+            reference_rk4(&p, &r, &b, cur, g1, 2e-4);
+            const double *a = s.r, *c = r.r;
+            for (int i = 0; i < 13; i++)
+                worst = fmax(worst, fabs(a[i] - c[i]) / (1e-3 + fabs(c[i])));
+        }
+        print_message("layout %d: worst relative difference %.3g\n", kind, worst);
+        assert_true(worst < 1e-14);
+        assert_true(fabs(r.v[0]) > 1e-3); /* the stop did push */
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(static_equilibrium_1g),   cmocka_unit_test(gaps_exact_geometry),
         cmocka_unit_test(torque_free_conservation), cmocka_unit_test(drop_onto_stops),
         cmocka_unit_test(inertia_rejected),        cmocka_unit_test(umbilical_spring),
+        cmocka_unit_test(step_is_rk4_on_every_layout),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
