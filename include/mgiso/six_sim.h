@@ -98,4 +98,12 @@ mgi_status mgi_six_run_engine(const mgi_six_scenario *s, size_t decimate, mgi_si
 mgi_status mgi_six_identify(const mgi_six_scenario *s, int input_dof, const double *freq_hz,
                             size_t n_freq, double complex (*t)[6], mgi_error *err);
 
+/* The coupled law's transmissibility X/U of DOF dof alone, in continuous
+ * time: eq (19) with its integral, the derivative's low-pass (through
+ * which the base velocity also goes), the accelerometer's leaky
+ * integrator and, if on, the gravity estimator (docs/theory-sixdof.md).
+ * Exact for a rigid payload with decoupled DOF well below rate/2; what
+ * `identify` prints as its analytic column. */
+double complex mgi_six_dof_transmissibility(const mgi_ctrl_six_params *p, int dof, double f_hz);
+
 #endif

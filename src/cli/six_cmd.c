@@ -13,7 +13,6 @@
 #include <unistd.h>
 
 #include "cli/cli.h"
-#include "mgiso/models.h"
 #include "mgiso/six_output.h"
 #include "mgiso/six_scenario.h"
 #include "mgiso/units.h"
@@ -179,17 +178,7 @@ done:
 
 static void analytic(const mgi_six_scenario *sc, int dof, double f_hz, double *mag, double *ph)
 {
-    mgi_model_params p;
-    mgi_model_params_default(&p);
-    p.fn_hz = (double)sc->ctrl.fn_hz[dof];
-    p.zeta = (double)sc->ctrl.zeta[dof];
-    p.ff_highpass_hz = sc->ctrl.base_feedforward ? (double)sc->ctrl.base_highpass_hz : 0.0;
-    mgi_tf tf;
-    mgi_error err;
-    *mag = *ph = NAN;
-    if (mgi_model_tf(MGI_MODEL_FEEDFORWARD, MGI_QTY_TRANSMISSIBILITY, &p, &tf, &err))
-        return;
-    double complex h = mgi_tf_eval_jw(&tf, MGI_TWO_PI * f_hz);
+    double complex h = mgi_six_dof_transmissibility(&sc->ctrl, dof, f_hz);
     *mag = cabs(h);
     *ph = carg(h) * 180.0 / MGI_PI;
 }

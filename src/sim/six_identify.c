@@ -118,3 +118,17 @@ mgi_status mgi_six_identify(const mgi_six_scenario *s, int input_dof, const doub
     free(sc);
     return st;
 }
+
+double complex mgi_six_dof_transmissibility(const mgi_ctrl_six_params *p, int dof, double f_hz)
+{
+    double wn = MGI_TWO_PI * (double)p->fn_hz[dof], kd = 2.0 * (double)p->zeta[dof] * wn;
+    double ki = MGI_TWO_PI * (double)p->integral_hz[dof] * wn * wn;
+    double wd = MGI_TWO_PI * (double)p->deriv_hz, wh = MGI_TWO_PI * (double)p->base_highpass_hz;
+    double wg = MGI_TWO_PI * (double)p->gravity_estimate_hz;
+    double complex s = I * MGI_TWO_PI * f_hz, lp = wd / (s + wd), hp = 0.0;
+    if (p->base_feedforward) /* v = hp s U: what the estimator makes of the base velocity */
+        hp = s / (s + wh) * (wg > 0.0 ? s / (s + wg) : 1.0);
+    /* s^2 X = -(kp + ki/s)(X - U) - kd lp (s X - s U + hp s U) */
+    double complex stiff = wn * wn + ki / s;
+    return (stiff - kd * lp * s * (hp - 1.0)) / (s * s + kd * lp * s + stiff);
+}

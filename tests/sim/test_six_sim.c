@@ -207,6 +207,29 @@ static void orbit_example(void **state)
     free(sc);
 }
 
+/* In 1 g the levitating loop keeps its integral (static support): the
+ * analytic transmissibility must include it. Measured (stepped-sine on
+ * the nonlinear plant) against mgi_six_dof_transmissibility, heave, where
+ * the integral matters: the plain eq (19) model (no integral) is off by
+ * more than 5 % at the low end, so the test can tell. */
+static void analytic_keeps_integral_1g(void **state)
+{
+    (void)state;
+    mgi_six_scenario *sc = load("lab-isolation.cfg");
+    const double f[4] = { 0.1, 0.2, 0.5, 2.0 };
+    double complex t[4][6];
+    mgi_error err;
+    assert_int_equal(mgi_six_identify(sc, 2, f, 4, t, &err), MGI_OK);
+    for (int k = 0; k < 4; k++) {
+        double complex a = mgi_six_dof_transmissibility(&sc->ctrl, 2, f[k]);
+        assert_close(cabs(t[k][2]), cabs(a), 0.025, 0); /* measured 0.5-1.9 % */
+        assert_close(carg(t[k][2]), carg(a), 0, 0.06);  /* measured <= 2.9 deg */
+        if (k < 3) /* without the integral: 8-14 % off */
+            assert_true(fabs(cabs(model(1.0, 0.7, f[k])) / cabs(t[k][2]) - 1.0) > 0.05);
+    }
+    free(sc);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -216,6 +239,7 @@ int main(void)
         cmocka_unit_test(payload_accel_feedback),
         cmocka_unit_test(coupling_coupled_below_independent),
         cmocka_unit_test(orbit_example),
+        cmocka_unit_test(analytic_keeps_integral_1g),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
