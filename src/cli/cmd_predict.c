@@ -316,32 +316,12 @@ out:
     return rc;
 }
 
-/* Adds b to a (n values). */
-static void accumulate(double *a, const double *b, size_t n)
-{
-    for (size_t k = 0; k < n; k++)
-        a[k] += b[k];
-}
-
-/* The record drives the scenario's base, axis by axis (a 1-DOF isolator per
- * axis, as in the frequency domain); the sum adds the three PSDs. */
+/* The record drives the scenario's base (predict_sim.h). */
 static int run_scenario(options *o)
 {
-    const int first = o->axis == 3 ? 0 : o->axis, last = o->axis == 3 ? 2 : o->axis;
-    mgi_rec_psd p = { 0 }, q;
-    double *payload = NULL, *pq, *mag = NULL;
-    int rc = MGI_EXIT_OK;
-    for (int a = first; a <= last && !rc; a++) {
-        if ((rc = mgi_predict_sim(cmd, o->scenario, &o->rec, a, a == first ? &p : &q,
-                                  a == first ? &payload : &pq, &o->rate_hz)))
-            break;
-        if (a == first)
-            continue;
-        accumulate(p.psd_g2hz[3], q.psd_g2hz[3], p.n_freq);
-        accumulate(payload, pq, p.n_freq);
-        mgi_rec_psd_free(&q);
-        free(pq);
-    }
+    mgi_rec_psd p = { 0 };
+    double *payload = NULL, *mag = NULL;
+    int rc = mgi_predict_sim(cmd, o->scenario, &o->rec, o->axis, &p, &payload, &o->rate_hz);
     if (!rc && !(mag = malloc(p.n_freq * sizeof *mag)))
         rc = mgi_cli_runtime(cmd, "out of memory");
     if (!rc) {

@@ -89,18 +89,22 @@ static int load_setup(const char *cmd, const char *scenario, const axis_buf *b,
     return st ? mgi_rec_exit(cmd, st, &err) : MGI_EXIT_OK;
 }
 
-/* Base and payload acceleration after the settle time, in chunks. */
+/* Base and payload acceleration after the settle time, in chunks: n_ax
+ * translations from first (6-DOF; the 1-DOF axis is one), base channels
+ * then payload channels. */
 typedef struct {
     mgi_welch *w;
     double settle_s;
-    int axis; /* 6-DOF: the translation analysed */
-    double base[CHUNK], payload[CHUNK];
+    int first, n_ax;
+    double ch[6][CHUNK];
     size_t n;
 } sampler;
 
 static void flush(sampler *s)
 {
-    const double *x[2] = { s->base, s->payload };
+    const double *x[6];
+    for (int c = 0; c < 2 * s->n_ax; c++)
+        x[c] = s->ch[c];
     mgi_welch_push(s->w, x, s->n);
     s->n = 0;
 }
@@ -110,8 +114,8 @@ static void on_sample(void *ctx, const mgi_axis_sample *smp)
     sampler *s = ctx;
     if (smp->t_s < s->settle_s)
         return;
-    s->base[s->n] = smp->base_accel_m_s2;
-    s->payload[s->n++] = smp->payload_accel_m_s2;
+    s->ch[0][s->n] = smp->base_accel_m_s2;
+    s->ch[1][s->n++] = smp->payload_accel_m_s2;
     if (s->n == CHUNK)
         flush(s);
 }
@@ -121,9 +125,11 @@ static void on_six_sample(void *ctx, const mgi_six_sample *smp)
     sampler *s = ctx;
     if (smp->t_s < s->settle_s)
         return;
-    s->base[s->n] = smp->base_acc[s->axis];
-    s->payload[s->n++] = smp->payload_acc[s->axis];
-    if (s->n == CHUNK)
+    for (int a = 0; a < s->n_ax; a++) {
+        s->ch[a][s->n] = smp->base_acc[s->first + a];
+        s->ch[s->n_ax + a][s->n] = smp->payload_acc[s->first + a];
+    }
+    if (++s->n == CHUNK)
         flush(s);
 }
 
@@ -138,31 +144,40 @@ static int start_welch(const char *cmd, const mgi_rec_opts *o, double rate, size
     int rc = mgi_rec_segments(cmd, o, &at_rate, &out->nfft, &out->noverlap);
     if (rc)
         return rc;
-    const mgi_welch_config cfg = { 2, out->nfft, out->noverlap, rate, NULL, NULL };
+    const mgi_welch_config cfg = { (size_t)(2 * s->n_ax), out->nfft, out->noverlap, rate, NULL,
+                                   NULL };
     return mgi_rec_exit(cmd, mgi_welch_create(&cfg, &s->w, &err), &err);
 }
 
-/* The base's and the payload's PSDs, in g^2/Hz, once the run is over. */
-static int finish_welch(const char *cmd, sampler *s, mgi_rec_psd *out, double **payload)
+/* PSD of channel c added to sum (n values), g^2/Hz. */
+static int add_psd(const char *cmd, const sampler *s, int c, double *sum, double *tmp, size_t n)
 {
     mgi_error err;
-    int rc;
+    int rc = mgi_rec_exit(cmd, mgi_welch_psd(s->w, (size_t)c, tmp, &err), &err);
+    for (size_t k = 0; !rc && k < n; k++)
+        sum[k] += tmp[k] / (MGI_G0_M_S2 * MGI_G0_M_S2);
+    return rc;
+}
+
+/* The base's and the payload's PSDs (summed over the axes), in g^2/Hz,
+ * once the run is over. */
+static int finish_welch(const char *cmd, sampler *s, mgi_rec_psd *out, double **payload)
+{
     flush(s);
-    out->n_freq = mgi_welch_n_freq(s->w);
+    size_t n = out->n_freq = mgi_welch_n_freq(s->w);
     out->df_hz = mgi_welch_df_hz(s->w);
     out->n_segments = mgi_welch_n_segments(s->w);
-    out->psd_g2hz[3] = malloc(out->n_freq * sizeof(double));
-    *payload = malloc(out->n_freq * sizeof(double));
-    if (!out->psd_g2hz[3] || !*payload)
-        return mgi_cli_runtime(cmd, "out of memory");
-    if ((rc = mgi_rec_exit(cmd, mgi_welch_psd(s->w, 0, out->psd_g2hz[3], &err), &err)) ||
-        (rc = mgi_rec_exit(cmd, mgi_welch_psd(s->w, 1, *payload, &err), &err)))
-        return rc;
-    for (size_t k = 0; k < out->n_freq; k++) {
-        out->psd_g2hz[3][k] /= MGI_G0_M_S2 * MGI_G0_M_S2;
-        (*payload)[k] /= MGI_G0_M_S2 * MGI_G0_M_S2;
-    }
-    return MGI_EXIT_OK;
+    out->psd_g2hz[3] = calloc(n, sizeof(double));
+    *payload = calloc(n, sizeof(double));
+    double *tmp = malloc(n * sizeof *tmp);
+    int rc = MGI_EXIT_OK;
+    if (!out->psd_g2hz[3] || !*payload || !tmp)
+        rc = mgi_cli_runtime(cmd, "out of memory");
+    for (int a = 0; a < s->n_ax && !rc; a++)
+        if (!(rc = add_psd(cmd, s, a, out->psd_g2hz[3], tmp, n)))
+            rc = add_psd(cmd, s, s->n_ax + a, *payload, tmp, n);
+    free(tmp);
+    return rc;
 }
 
 static int simulate(const char *cmd, const char *scenario, const mgi_rec_opts *o,
@@ -173,6 +188,7 @@ static int simulate(const char *cmd, const char *scenario, const mgi_rec_opts *o
     sampler *s = calloc(1, sizeof *s);
     if (!s)
         return mgi_cli_runtime(cmd, "out of memory");
+    s->n_ax = 1;
     int rc = mgi_rec_exit(cmd, mgi_axis_sim_init(&sim, setup, &err), &err);
     if (rc) {
         free(s);
@@ -221,7 +237,8 @@ static int six_base(const char *cmd, mgi_six_scenario *sc, const axis_buf *b,
     return st ? mgi_rec_exit(cmd, st, &err) : MGI_EXIT_OK;
 }
 
-/* The 6-DOF closed loop at the controller rate, one translation analysed. */
+/* The 6-DOF closed loop at the controller rate: one translation analysed,
+ * or (axis 3) the three, summed. */
 static int simulate_six(const char *cmd, const char *scenario, const mgi_rec_opts *o,
                         const mgi_six_scenario *sc, int axis, mgi_rec_psd *out,
                         double **payload)
@@ -233,7 +250,8 @@ static int simulate_six(const char *cmd, const char *scenario, const mgi_rec_opt
         return mgi_cli_runtime(cmd, "out of memory");
     const double rate = (double)sc->ctrl.rate_hz;
     s->settle_s = SIX_SETTLE_FRACTION * sc->duration_s;
-    s->axis = axis;
+    s->first = axis == 3 ? 0 : axis;
+    s->n_ax = axis == 3 ? 3 : 1;
     /* a lower bound on the samples from settle_s on: nfft must not exceed it */
     const double steps = floor(sc->duration_s * rate) - ceil(s->settle_s * rate) - 1.0;
     int rc = start_welch(cmd, o, rate, steps > 0.0 ? (size_t)steps : 0, out, s);
@@ -275,7 +293,7 @@ static int predict_six(const char *cmd, const char *scenario, const mgi_rec_opts
     return rc;
 }
 
-static int predict_axis(const char *cmd, const char *scenario, const mgi_rec_opts *o, int axis,
+static int predict_one_axis(const char *cmd, const char *scenario, const mgi_rec_opts *o, int axis,
                         mgi_rec_psd *out, double **payload, double *rate_hz)
 {
     axis_buf b = { 0 };
@@ -295,6 +313,34 @@ static int predict_axis(const char *cmd, const char *scenario, const mgi_rec_opt
     }
     if (loaded)
         mgi_axis_setup_free(&setup);
+    return rc;
+}
+
+/* Adds b to a (n values). */
+static void accumulate(double *a, const double *b, size_t n)
+{
+    for (size_t k = 0; k < n; k++)
+        a[k] += b[k];
+}
+
+/* 1-DOF: an isolator per axis, as in the frequency domain; the vector
+ * sum adds the three PSDs. */
+static int predict_axis(const char *cmd, const char *scenario, const mgi_rec_opts *o, int axis,
+                        mgi_rec_psd *out, double **payload, double *rate_hz)
+{
+    if (axis < 3)
+        return predict_one_axis(cmd, scenario, o, axis, out, payload, rate_hz);
+    int rc = predict_one_axis(cmd, scenario, o, 0, out, payload, rate_hz);
+    for (int a = 1; a < 3 && !rc; a++) {
+        mgi_rec_psd q = { 0 };
+        double *pq = NULL;
+        if (!(rc = predict_one_axis(cmd, scenario, o, a, &q, &pq, rate_hz))) {
+            accumulate(out->psd_g2hz[3], q.psd_g2hz[3], out->n_freq);
+            accumulate(*payload, pq, out->n_freq);
+        }
+        mgi_rec_psd_free(&q);
+        free(pq);
+    }
     return rc;
 }
 

@@ -6,9 +6,10 @@
 #include "cli/record.h"
 
 /* One axis (0 x, 1 y, 2 z) of the record o->path replaces the base sources
- * of a 1-DOF scenario; a 6-DOF scenario instead takes all three axes on its
- * base's x, y, z translation (rotations zero) and axis picks the payload
- * translation analysed. Either runs for the record's span. On success
+ * of a 1-DOF scenario (axis 3: each axis in turn, PSDs summed); a 6-DOF
+ * scenario instead takes all three axes on its base's x, y, z translation
+ * (rotations zero) in one run, and axis picks the payload translation
+ * analysed (3: the sum of the three). Either runs for the record's span. On success
  * out->psd_g2hz[3] holds the simulated base's PSD and payload (n_freq
  * values, caller frees) the payload's, both at the controller rate after
  * the settle time (1-DOF: the scenario's; 6-DOF: the first quarter of the
