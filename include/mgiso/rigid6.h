@@ -76,6 +76,7 @@ typedef struct {
     size_t uniform_points, uniform_per_point;
     double mass_kg, inv_mass, inertia[3][3];
     double inv_inertia[3][3];
+    bool principal; /* body axes are principal: both tensors diagonal */
     double umb_k[6][6], umb_c[6][6]; /* on [dr; dtheta] in base axes */
     bool has_umbilical;
     double min_gap_m; /* force-law floor: the stops keep h well above it */

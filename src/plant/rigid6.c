@@ -163,6 +163,10 @@ mgi_status mgi_rigid6_init(mgi_rigid6 *p, const mgi_six_layout *l, const double 
     p->mass_kg = l->mass_kg;
     p->inv_mass = 1.0 / l->mass_kg;
     memcpy(p->inertia, l->inertia_kg_m2, sizeof p->inertia);
+    p->principal = true;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            p->principal &= i == j || p->inertia[i][j] == 0.0;
     p->min_gap_m = 1e-5;
     return MGI_OK;
 }
@@ -387,8 +391,13 @@ __attribute__((always_inline)) static inline void deriv_kc2(const mgi_rigid6 *p,
     else
         matvec(b->rot, fb, fw);
     mattvec(c->rrel, tb, tbody); /* base to body */
-    /* Euler's equations in the body frame. */
-    matvec(p->inertia, s->w, iw);
+    /* Euler's equations in the body frame (principal axes: the products
+     * by the zero products of inertia left out, the same sums). */
+    if (p->principal)
+        iw[0] = p->inertia[0][0] * s->w[0], iw[1] = p->inertia[1][1] * s->w[1],
+        iw[2] = p->inertia[2][2] * s->w[2];
+    else
+        matvec(p->inertia, s->w, iw);
     cross3(s->w, iw, gyro);
     for (int k = 0; k < 3; k++)
         tbody[k] -= gyro[k];
@@ -400,7 +409,11 @@ __attribute__((always_inline)) static inline void deriv_kc2(const mgi_rigid6 *p,
     ds[6] = 0.5 * (q[0] * w[2] + q[1] * w[1] - q[2] * w[0]);
     for (int k = 0; k < 3; k++)
         ds[7 + k] = fw[k] * p->inv_mass + g[k];
-    matvec(p->inv_inertia, tbody, ds + 10);
+    if (p->principal)
+        ds[10] = p->inv_inertia[0][0] * tbody[0], ds[11] = p->inv_inertia[1][1] * tbody[1],
+        ds[12] = p->inv_inertia[2][2] * tbody[2];
+    else
+        matvec(p->inv_inertia, tbody, ds + 10);
 }
 
 /* kappa i^2 per magnet, in the order of magnet_forces. */

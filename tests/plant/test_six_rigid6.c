@@ -87,10 +87,11 @@ static void gaps_exact_geometry(void **state)
 }
 
 /* Torque-free tumbling: world angular momentum and kinetic energy are
- * conserved (Euler's equations), the quaternion stays unit. */
-static void torque_free_conservation(void **state)
+ * conserved (Euler's equations), the quaternion stays unit. In principal
+ * axes (diagonal tensor, the step's short path) and in axes turned 30 deg
+ * about x then 40 deg about z (a full tensor, the general path). */
+static void tumble(bool principal)
 {
-    (void)state;
     mgi_six_layout l;
     mgi_rigid6 p;
     mgi_rigid6_base b;
@@ -98,19 +99,43 @@ static void torque_free_conservation(void **state)
     mgi_six_geometry g;
     mgi_error err;
     mgi_six_geometry_default(&g);
-    g.inertia_kg_m2[0] = 0.3, g.inertia_kg_m2[1] = 0.5, g.inertia_kg_m2[2] = 0.8;
     assert_int_equal(mgi_six_layout_make(MGI_SIX_PROTOTYPE_9, &g, &l, &err), MGI_OK);
+    const double d[3] = { 0.3, 0.5, 0.8 }, ax = 30 * MGI_PI / 180, az = 40 * MGI_PI / 180;
+    const double rx[3][3] = { { 1, 0, 0 }, { 0, cos(ax), -sin(ax) }, { 0, sin(ax), cos(ax) } };
+    const double rz[3][3] = { { cos(az), -sin(az), 0 }, { sin(az), cos(az), 0 }, { 0, 0, 1 } };
+    double rr[3][3], in[3][3];
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) {
+            rr[i][j] = 0;
+            for (int k = 0; k < 3; k++)
+                rr[i][j] += principal ? (i == k) * (k == j) : rz[i][k] * rx[k][j];
+        }
+    for (int i = 0; i < 3; i++) /* I = Rr diag(d) Rr^T, made exactly symmetric */
+        for (int j = 0; j <= i; j++) {
+            double v = 0;
+            for (int k = 0; k < 3; k++)
+                v += rr[i][k] * d[k] * rr[j][k];
+            in[i][j] = in[j][i] = (principal && i != j) ? 0.0 : v;
+        }
+    memcpy(l.inertia_kg_m2, in, sizeof in);
     l.stroke_m = 100.0; /* no stops for this test */
     assert_int_equal(mgi_rigid6_init(&p, &l, NULL, NULL, &err), MGI_OK);
     still_base(&b);
     mgi_rigid6_state_nominal(&b, &s);
-    s.w[0] = 0.3, s.w[1] = 2.0, s.w[2] = 0.2; /* near the unstable middle axis */
-    double cur[9] = { 0 }, rot[3][3], h0[3], e0 = 0;
-    const double in[3] = { 0.3, 0.5, 0.8 };
+    /* near the unstable middle axis of the principal frame */
+    for (int i = 0; i < 3; i++)
+        s.w[i] = rr[i][0] * 0.3 + rr[i][1] * 2.0 + rr[i][2] * 0.2;
+    double cur[9] = { 0 }, rot[3][3], h0[3], e0 = 0, w0[3];
+    memcpy(w0, s.w, sizeof w0);
     mgi_quat_to_rot(s.q, rot);
     for (int i = 0; i < 3; i++) {
-        h0[i] = rot[i][0] * in[0] * s.w[0] + rot[i][1] * in[1] * s.w[1] + rot[i][2] * in[2] * s.w[2];
-        e0 += 0.5 * in[i] * s.w[i] * s.w[i];
+        double iw = in[i][0] * s.w[0] + in[i][1] * s.w[1] + in[i][2] * s.w[2];
+        e0 += 0.5 * s.w[i] * iw;
+    }
+    for (int i = 0; i < 3; i++) {
+        h0[i] = 0;
+        for (int j = 0; j < 3; j++)
+            h0[i] += rot[i][j] * (in[j][0] * s.w[0] + in[j][1] * s.w[1] + in[j][2] * s.w[2]);
     }
     double maxq = 0;
     for (int n = 0; n < 20000; n++) { /* 20 s at 1 kHz */
@@ -120,15 +145,24 @@ static void torque_free_conservation(void **state)
     }
     assert_true(maxq < 1e-14);
     mgi_quat_to_rot(s.q, rot);
-    double e1 = 0;
+    double e1 = 0, moved = 0;
     for (int i = 0; i < 3; i++) {
-        double hi = rot[i][0] * in[0] * s.w[0] + rot[i][1] * in[1] * s.w[1] + rot[i][2] * in[2] * s.w[2];
+        double hi = 0;
+        for (int j = 0; j < 3; j++)
+            hi += rot[i][j] * (in[j][0] * s.w[0] + in[j][1] * s.w[1] + in[j][2] * s.w[2]);
         assert_close(hi, h0[i], 1e-7, 1e-9);
-        e1 += 0.5 * in[i] * s.w[i] * s.w[i];
+        e1 += 0.5 * s.w[i] * (in[i][0] * s.w[0] + in[i][1] * s.w[1] + in[i][2] * s.w[2]);
+        moved = fmax(moved, fabs(s.w[i] - w0[i]));
     }
     assert_close(e1, e0, 1e-7, 0);
-    /* It did tumble: the body rate moved far from its start. */
-    assert_true(fabs(s.w[1] - 2.0) > 0.1);
+    assert_true(moved > 0.1); /* it did tumble: the body rate moved far from its start */
+}
+
+static void torque_free_conservation(void **state)
+{
+    (void)state;
+    tumble(true);
+    tumble(false);
 }
 
 /* Drop test: magnets off in 1 g from the nominal pose onto the lower
