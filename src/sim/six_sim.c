@@ -326,6 +326,20 @@ static void payload_accel_truth(run_ctx *r, double *out)
     }
 }
 
+/* Samples as the controller takes them: the doubles themselves, unless
+ * the controller is built in float. */
+static const mgi_real *as_real(const double *x, mgi_real *buf, size_t n)
+{
+#if defined(MGI_CTRL_FLOAT) && MGI_CTRL_FLOAT
+    for (size_t c = 0; c < n; c++)
+        buf[c] = (mgi_real)x[c];
+    return buf;
+#else
+    (void)buf, (void)n;
+    return x;
+#endif
+}
+
 static void control(run_ctx *r, double *disp)
 {
     const mgi_six_scenario *sc = r->sc;
@@ -338,18 +352,16 @@ static void control(run_ctx *r, double *disp)
         mgi_six_sensors_sample(&r->sens, disp, acc, yg, ya);
         gs = yg, as = ya;
     }
-    for (size_t c = 0; c < nch; c++)
-        gin[c] = (mgi_real)gs[c], ain[c] = (mgi_real)as[c];
-    mgi_real pin[MGI_SIX_MAX_CHANNELS], *pa = NULL;
+    mgi_real pin[MGI_SIX_MAX_CHANNELS];
+    const mgi_real *pa = NULL;
+    double pm[MGI_SIX_MAX_CHANNELS];
     if (sc->sensors.payload_accel_on) {
-        double pt[MGI_SIX_MAX_CHANNELS], pm[MGI_SIX_MAX_CHANNELS];
+        double pt[MGI_SIX_MAX_CHANNELS];
         payload_accel_truth(r, pt);
         mgi_six_sensors_sample_payload(&r->sens, pt, pm);
-        for (size_t c = 0; c < nch; c++)
-            pin[c] = (mgi_real)pm[c];
-        pa = pin;
+        pa = as_real(pm, pin, nch);
     }
-    mgi_ctrl_six_step_pa(&r->ctrl, gin, ain, pa, &r->out);
+    mgi_ctrl_six_step_pa(&r->ctrl, as_real(gs, gin, nch), as_real(as, ain, nch), pa, &r->out);
     r->smp.flags = r->out.flags;
     if (sc->compute_delay) {
         for (size_t j = 0; j < nm; j++)
