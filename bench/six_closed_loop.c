@@ -6,8 +6,9 @@
  * CASE (optional) runs one closed loop only, for callgrind: coupled,
  * independent or noisy.
  *
- * Prints simulated seconds per CPU second and ns per controller step, one
- * "key value" line each (parsed by scripts/bench.d/50-six.sh).
+ * Prints simulated seconds per CPU second (best and median of 7 runs; one
+ * run with CASE) and ns per controller step, one "key value" line each
+ * (parsed by scripts/bench.d/50-six.sh).
  * Targets (issue 4): >= 500x real time, coupled step <= 1000 ns. */
 #include <math.h>
 #include <stdbool.h>
@@ -49,24 +50,39 @@ static int lab_scenario(mgi_six_scenario *sc, mgi_ctrl_six_mode mode, bool noisy
     return 0;
 }
 
-static int closed_loop(mgi_ctrl_six_mode mode, bool noisy, double seconds)
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* reps runs of the same scenario: the best CPU time is the loop's cost
+ * (what a shared machine adds is never negative), the median shows the
+ * spread. */
+static int closed_loop(mgi_ctrl_six_mode mode, bool noisy, double seconds, int reps)
 {
     mgi_six_scenario *sc = malloc(sizeof *sc);
     mgi_six_summary sum;
     mgi_error err;
+    double cpu[16];
     if (!sc || lab_scenario(sc, mode, noisy))
         return 1;
     sc->duration_s = seconds;
-    double t0 = now_s();
-    if (mgi_six_run(sc, 0, NULL, NULL, &sum, &err)) {
-        fprintf(stderr, "bench: %s\n", err.msg);
-        free(sc);
-        return 1;
+    for (int k = 0; k < reps; k++) {
+        double t0 = now_s();
+        if (mgi_six_run(sc, 0, NULL, NULL, &sum, &err)) {
+            fprintf(stderr, "bench: %s\n", err.msg);
+            free(sc);
+            return 1;
+        }
+        cpu[k] = now_s() - t0;
     }
-    double wall = now_s() - t0, steps = seconds * (double)sc->ctrl.rate_hz;
-    printf("six_closed_loop %s %s steps %.0f cpu_s %.3f steps_per_s %.0f realtime_x %.0f\n",
+    qsort(cpu, (size_t)reps, sizeof cpu[0], cmp_double);
+    double best = cpu[0], med = cpu[reps / 2], steps = seconds * (double)sc->ctrl.rate_hz;
+    printf("six_closed_loop %s %s steps %.0f cpu_s %.3f steps_per_s %.0f realtime_x %.0f "
+           "median_realtime_x %.0f runs %d\n",
            mode == MGI_CTRL_SIX_COUPLED ? "coupled" : "independent", noisy ? "noisy" : "ideal",
-           steps, wall, steps / wall, seconds / wall);
+           steps, best, steps / best, seconds / best, seconds / med, reps);
     free(sc);
     return 0;
 }
@@ -113,17 +129,18 @@ int main(int argc, char **argv)
     if (argc > 2) {
         const char *c = argv[2];
         if (!strcmp(c, "coupled"))
-            return closed_loop(MGI_CTRL_SIX_COUPLED, false, seconds);
+            return closed_loop(MGI_CTRL_SIX_COUPLED, false, seconds, 1);
         if (!strcmp(c, "independent"))
-            return closed_loop(MGI_CTRL_SIX_INDEPENDENT, false, seconds);
+            return closed_loop(MGI_CTRL_SIX_INDEPENDENT, false, seconds, 1);
         if (!strcmp(c, "noisy"))
-            return closed_loop(MGI_CTRL_SIX_COUPLED, true, seconds);
+            return closed_loop(MGI_CTRL_SIX_COUPLED, true, seconds, 1);
         fprintf(stderr, "bench_six_closed_loop: CASE '%s' is not coupled, independent or noisy\n", c);
         return 2;
     }
-    int rc = closed_loop(MGI_CTRL_SIX_COUPLED, false, seconds) ||
-             closed_loop(MGI_CTRL_SIX_INDEPENDENT, false, seconds) ||
-             closed_loop(MGI_CTRL_SIX_COUPLED, true, seconds) ||
+    enum { RUNS = 7 };
+    int rc = closed_loop(MGI_CTRL_SIX_COUPLED, false, seconds, RUNS) ||
+             closed_loop(MGI_CTRL_SIX_INDEPENDENT, false, seconds, RUNS) ||
+             closed_loop(MGI_CTRL_SIX_COUPLED, true, seconds, RUNS) ||
              controller_step(MGI_CTRL_SIX_COUPLED) || controller_step(MGI_CTRL_SIX_INDEPENDENT);
     return rc;
 }

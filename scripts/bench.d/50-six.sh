@@ -7,7 +7,7 @@ SECONDS_SIM=60
 echo "== 6-DOF closed loop, $SECONDS_SIM s simulated at 5 kHz"
 C=$("$BUILD/bench_six_closed_loop" $SECONDS_SIM)
 echo "$C" | sed 's/^/  /'
-awk '$1 == "six_closed_loop" { printf "  %s/%s: %.0fx real time (target >= 500x)\n", $2, $3, $11 }
+awk '$1 == "six_closed_loop" { printf "  %s/%s: %.0fx real time, best of %d runs (median %.0fx; target >= 500x)\n", $2, $3, $11, $15, $13 }
      $1 == "six_controller_step" { printf "  controller step %s: %.0f ns (target <= 1000 ns)\n", $2, $4 }' <<EOF2
 $C
 EOF2
