@@ -103,7 +103,8 @@ typedef struct {
     const mgi_six_env_spec *spec;
     double t, dt;
     size_t n;
-    mgi_six_phasor ph[MGI_SIX_ENV_MAX_LINES];
+    mgi_six_phasor ph[MGI_SIX_ENV_MAX_LINES]; /* grouped by DOF */
+    size_t dof_end[6]; /* DOF d: ph[dof_end[d-1] .. dof_end[d]-1] */
 } mgi_six_env;
 
 void mgi_six_env_start(mgi_six_env *e, const mgi_six_env_spec *spec, double dt);

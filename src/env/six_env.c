@@ -204,24 +204,33 @@ double mgi_six_gravity_end_s(const mgi_six_gravity *g)
 
 /* --- run time -------------------------------------------------------------- */
 
+static void start_phasor(const mgi_six_line *l, double dt, mgi_six_phasor *p)
+{
+    double w = MGI_TWO_PI * l->freq_hz;
+    p->amp = l->amp;
+    p->freq_hz = l->freq_hz;
+    p->vel_amp = l->amp / w;
+    p->pos_amp = l->amp / (w * w);
+    p->dof = l->dof;
+    p->c = cos(l->phase_rad), p->s = sin(l->phase_rad);
+    p->ch = cos(0.5 * w * dt), p->sh = sin(0.5 * w * dt);
+    p->cf = cos(w * dt), p->sf = sin(w * dt);
+}
+
 void mgi_six_env_start(mgi_six_env *e, const mgi_six_env_spec *spec, double dt)
 {
     e->spec = spec;
     e->t = 0.0;
     e->dt = dt;
     e->n = spec->n_lines;
-    for (size_t k = 0; k < e->n; k++) {
-        const mgi_six_line *l = &spec->line[k];
-        mgi_six_phasor *p = &e->ph[k];
-        double w = MGI_TWO_PI * l->freq_hz;
-        p->amp = l->amp;
-        p->freq_hz = l->freq_hz;
-        p->vel_amp = l->amp / w;
-        p->pos_amp = l->amp / (w * w);
-        p->dof = l->dof;
-        p->c = cos(l->phase_rad), p->s = sin(l->phase_rad);
-        p->ch = cos(0.5 * w * dt), p->sh = sin(0.5 * w * dt);
-        p->cf = cos(w * dt), p->sf = sin(w * dt);
+    /* Phasors grouped by DOF, in line order within each: the sums are
+     * those of line order, bit for bit, but kept in registers. */
+    size_t n = 0;
+    for (int d = 0; d < 6; d++) {
+        for (size_t k = 0; k < spec->n_lines; k++)
+            if (spec->line[k].dof == d)
+                start_phasor(&spec->line[k], dt, &e->ph[n++]);
+        e->dof_end[d] = n;
     }
 }
 
@@ -267,14 +276,19 @@ void mgi_six_env_eval(const mgi_six_env *e, int stage, mgi_six_base_motion *m)
 {
     static const mgi_six_base_motion still; /* all zero */
     *m = still; /* inline stores, not a memset call */
-    for (size_t k = 0; k < e->n; k++) {
-        const mgi_six_phasor *p = &e->ph[k];
-        double c = p->c, s = p->s;
-        if (stage == 1)
-            c = p->c * p->ch - p->s * p->sh, s = p->s * p->ch + p->c * p->sh;
-        else if (stage == 2)
-            c = p->c * p->cf - p->s * p->sf, s = p->s * p->cf + p->c * p->sf;
-        add_dof(m, p->dof, p->amp * c, p->vel_amp * s, -p->pos_amp * c);
+    size_t i = 0;
+    for (int d = 0; d < 6; d++) {
+        double a = 0.0, v = 0.0, x = 0.0;
+        for (; i < e->dof_end[d]; i++) {
+            const mgi_six_phasor *p = &e->ph[i];
+            double c = p->c, s = p->s;
+            if (stage == 1)
+                c = p->c * p->ch - p->s * p->sh, s = p->s * p->ch + p->c * p->sh;
+            else if (stage == 2)
+                c = p->c * p->cf - p->s * p->sf, s = p->s * p->cf + p->c * p->sf;
+            a += p->amp * c, v += p->vel_amp * s, x += -p->pos_amp * c;
+        }
+        add_dof(m, d, a, v, x);
     }
     const mgi_six_env_spec *sp = e->spec;
     if (!sp->n_pulses && !sp->record[0] && !sp->record[1] && !sp->record[2])
