@@ -37,6 +37,9 @@
 
 #define MGI_CTRL_SIX_MAX_MAG 18
 #define MGI_CTRL_SIX_MAX_CH 18
+/* 16-byte alignment of the arrays the coupled step reads two at a time
+ * (one SSE register; also harmless on a microcontroller). */
+#define MGI_CTRL_SIX_ALIGN _Alignas(16)
 
 typedef enum { MGI_CTRL_SIX_INDEPENDENT = 0, MGI_CTRL_SIX_COUPLED = 1 } mgi_ctrl_six_mode;
 
@@ -90,25 +93,44 @@ typedef struct {
     int pair[MGI_CTRL_SIX_MAX_MAG];        /* opposed partner or -1 */
     int axis_of_mag[MGI_CTRL_SIX_MAX_MAG]; /* independent: channel, sign in axis_sign */
     mgi_real axis_sign[MGI_CTRL_SIX_MAX_MAG];
-    mgi_real mass6[6][6];
+    MGI_CTRL_SIX_ALIGN mgi_real mass6[6][6];
     mgi_real axis_mass[MGI_CTRL_SIX_MAX_CH];
-    mgi_real kp[MGI_CTRL_SIX_MAX_CH], kd[MGI_CTRL_SIX_MAX_CH], ki[MGI_CTRL_SIX_MAX_CH];
+    MGI_CTRL_SIX_ALIGN mgi_real kp[MGI_CTRL_SIX_MAX_CH], kd[MGI_CTRL_SIX_MAX_CH],
+        ki[MGI_CTRL_SIX_MAX_CH];
     /* discrete filter coefficients */
     mgi_real d_a, d_b, lp_b, v_a, v_b, g_a, g_b, half_t;
-    /* state, per axis */
-    mgi_real q_prev[MGI_CTRL_SIX_MAX_CH], qd[MGI_CTRL_SIX_MAX_CH], integ[MGI_CTRL_SIX_MAX_CH];
-    mgi_real a_prev[MGI_CTRL_SIX_MAX_CH], vb[MGI_CTRL_SIX_MAX_CH], g_est[MGI_CTRL_SIX_MAX_CH];
-    mgi_real f_prev[MGI_CTRL_SIX_MAX_CH];
-    mgi_real vb_lp[MGI_CTRL_SIX_MAX_CH], vb_prev[MGI_CTRL_SIX_MAX_CH];
-    mgi_real y_good[MGI_CTRL_SIX_MAX_CH], acc_good[MGI_CTRL_SIX_MAX_CH];
+    /* state, per axis (aligned: the coupled step reads two DOF at once) */
+    MGI_CTRL_SIX_ALIGN mgi_real q_prev[MGI_CTRL_SIX_MAX_CH], qd[MGI_CTRL_SIX_MAX_CH],
+        integ[MGI_CTRL_SIX_MAX_CH];
+    MGI_CTRL_SIX_ALIGN mgi_real a_prev[MGI_CTRL_SIX_MAX_CH], vb[MGI_CTRL_SIX_MAX_CH],
+        g_est[MGI_CTRL_SIX_MAX_CH];
+    MGI_CTRL_SIX_ALIGN mgi_real f_prev[MGI_CTRL_SIX_MAX_CH], vb_lp[MGI_CTRL_SIX_MAX_CH];
+    mgi_real y_good[MGI_CTRL_SIX_MAX_CH], acc_good[MGI_CTRL_SIX_MAX_CH]; /* independent */
     mgi_real pacc_good[MGI_CTRL_SIX_MAX_CH];
+    /* Coupled step layouts (init): two independent sums per SSE register
+     * for GCC's SLP vectoriser, no reassociation. est_w[c][k] = C+[k][c]
+     * twice (lanes: gap, accel); alloc_w[m][k] = B+[2m][k], B+[2m+1][k] and
+     * gap_w the same of bcol (zero rows past n_mag). */
+    MGI_CTRL_SIX_ALIGN mgi_real est_w[MGI_CTRL_SIX_MAX_CH][6][2];
+    MGI_CTRL_SIX_ALIGN mgi_real alloc_w[MGI_CTRL_SIX_MAX_MAG / 2][6][2];
+    MGI_CTRL_SIX_ALIGN mgi_real gap_w[MGI_CTRL_SIX_MAX_MAG / 2][6][2];
+    MGI_CTRL_SIX_ALIGN mgi_real gap0_m[MGI_CTRL_SIX_MAX_MAG], hmin_m[MGI_CTRL_SIX_MAX_MAG];
+    MGI_CTRL_SIX_ALIGN mgi_real ki_half_t[6];
+    /* Opposed pairs to lift (j < k, in j order) and lone magnets to clip. */
+    uint8_t lift[MGI_CTRL_SIX_MAX_MAG][2], lone[MGI_CTRL_SIX_MAX_MAG];
+    uint8_t n_lift, n_lone;
+    /* Coupled held samples {gap, accel} per channel: held[cur] is the last
+     * good set, the step writes the other and flips cur. */
+    MGI_CTRL_SIX_ALIGN mgi_real held[2][MGI_CTRL_SIX_MAX_CH][2];
+    unsigned held_cur;
     bool primed;
     uint32_t fault_count;
     int bad_index; /* after a failed init: DOF or magnet/channel concerned */
 } mgi_ctrl_six;
 
+/* 16-byte aligned (as malloc and the compiler give) for paired stores. */
 typedef struct {
-    mgi_real current_a[MGI_CTRL_SIX_MAX_MAG];
+    MGI_CTRL_SIX_ALIGN mgi_real current_a[MGI_CTRL_SIX_MAX_MAG];
     mgi_real force_n[MGI_CTRL_SIX_MAX_MAG];
     mgi_real gap_est_m[MGI_CTRL_SIX_MAX_MAG];
     mgi_real pose_est[6];  /* coupled: DOF estimate; independent: zeros */
@@ -116,14 +138,18 @@ typedef struct {
     uint32_t flags;
 } mgi_ctrl_six_out;
 
-/* Checks the parameters and precomputes the matrices. MGI_CTRL_SINGULAR
+/* The state is 16-byte aligned (_Alignas members): allocate it with malloc
+ * or as a variable, never at a hand-made 8-byte offset.
+ *
+ * Checks the parameters and precomputes the matrices. MGI_CTRL_SINGULAR
  * with s->bad_index = the DOF (0..5) that the sensors cannot observe
  * (C^T C singular) or, + 6, the wrench DOF the magnets cannot produce
  * (B B^T singular); for independent mode, MGI_CTRL_ARGUMENT_ERROR with
  * bad_index = a magnet that lies on no sensor axis. */
 mgi_ctrl_status mgi_ctrl_six_init(mgi_ctrl_six *s, const mgi_ctrl_six_params *p);
 void mgi_ctrl_six_reset(mgi_ctrl_six *s);
-/* gap_m[n_ch], accel_m_s2[n_ch] (specific force). */
+/* gap_m[n_ch], accel_m_s2[n_ch] (specific force); the inputs must not
+ * overlap s or out. */
 void mgi_ctrl_six_step(mgi_ctrl_six *s, const mgi_real *gap_m, const mgi_real *accel_m_s2,
                        mgi_ctrl_six_out *out);
 /* The same with payload accelerometers: payload_accel_m_s2[n_ch], specific

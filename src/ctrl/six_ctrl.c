@@ -13,6 +13,15 @@ static mgi_real r_sqrt(mgi_real x)
 #endif
 }
 
+static mgi_real r_abs(mgi_real x)
+{
+#if defined(MGI_CTRL_FLOAT) && MGI_CTRL_FLOAT
+    return fabsf(x);
+#else
+    return fabs(x);
+#endif
+}
+
 static mgi_real r_max(mgi_real a, mgi_real b)
 {
     return a > b ? a : b;
@@ -30,34 +39,220 @@ static inline bool finite_sample(mgi_real x)
 }
 
 /* Reject non-finite samples: hold the last good value, raise the flag. */
-static uint32_t accept(mgi_ctrl_six *s, const mgi_real *gap, const mgi_real *acc,
-                       const mgi_real *pacc)
+static uint32_t hold_good(const mgi_real *x, mgi_real *good, size_t n)
 {
     uint32_t flags = 0;
-    for (size_t c = 0; pacc && c < s->p.n_ch; c++) {
-        if (finite_sample(pacc[c]))
-            s->pacc_good[c] = pacc[c];
+    for (size_t c = 0; c < n; c++) {
+        if (finite_sample(x[c]))
+            good[c] = x[c];
         else
-            flags |= MGI_CTRL_SIX_FAULT_INPUT;
+            flags = MGI_CTRL_SIX_FAULT_INPUT;
     }
-    for (size_t c = 0; c < s->p.n_ch; c++) {
-        if (finite_sample(gap[c]))
-            s->y_good[c] = gap[c];
-        else
-            flags |= MGI_CTRL_SIX_FAULT_INPUT;
-        if (finite_sample(acc[c]))
-            s->acc_good[c] = acc[c];
-        else
-            flags |= MGI_CTRL_SIX_FAULT_INPUT;
-    }
-    if (flags)
-        s->fault_count++;
     return flags;
 }
 
-/* One axis (a DOF or a sensor axis) of eq (19): q its coordinate, f the
- * measured specific force along it, g_known the known gravity along it.
- * Returns the commanded acceleration including gravity support. */
+/* Anti-windup, out of the fast path: the sum of |integ| bounds every one
+ * (and is NaN when one is), so one test clears all six; the sum in two
+ * lanes, DOF 0 2 4 and 1 3 5. */
+static uint32_t clamp_coupled(mgi_ctrl_six *restrict s)
+{
+    mgi_real lim = s->p.integral_limit_m_s;
+    mgi_real sum = (r_abs(s->integ[0]) + r_abs(s->integ[1])) +
+                   (r_abs(s->integ[2]) + r_abs(s->integ[3])) +
+                   (r_abs(s->integ[4]) + r_abs(s->integ[5]));
+    if (sum <= lim)
+        return 0;
+    uint32_t flags = 0;
+    for (int k = 0; k < 6; k++) {
+        mgi_real v = s->integ[k];
+        if (v > lim || v < -lim) {
+            s->integ[k] = v > 0 ? lim : -lim;
+            flags = MGI_CTRL_SIX_INT_CLAMP;
+        }
+    }
+    return flags;
+}
+
+/* The eq (19) law of the six DOF, each stage over the six in one loop
+ * (state arrays side by side: two DOF per SSE register), the branches on
+ * the per-controller options taken once. q, f: DOF pose and specific
+ * force; acc: commanded acceleration including gravity support. */
+static uint32_t law_coupled(mgi_ctrl_six *restrict s, const mgi_real q[6], const mgi_real f[6],
+                            mgi_real acc[6])
+{
+    const mgi_ctrl_six_params *p = &s->p;
+    if (p->gravity_estimate_hz > 0)
+        for (int k = 0; k < 6; k++) {
+            s->g_est[k] = s->g_a * s->g_est[k] - s->g_b * (f[k] + s->f_prev[k]);
+            s->f_prev[k] = f[k];
+        }
+    const mgi_real d_a = s->d_a, d_b = s->d_b;
+    for (int k = 0; k < 6; k++) {
+        mgi_real qp = s->q_prev[k];
+        s->qd[k] = d_a * s->qd[k] + d_b * (q[k] - qp);
+        s->integ[k] += s->ki_half_t[k] * (q[k] + qp);
+        s->q_prev[k] = q[k];
+    }
+    uint32_t flags = clamp_coupled(s);
+    if (p->base_feedforward) {
+        /* The base velocity goes through the same low-pass as the
+         * derivative of q = x - u, so that kd (dq/dt + du/dt) = kd dx/dt
+         * cancels exactly at every frequency (eq 19). */
+        const mgi_real v_a = s->v_a, v_b = s->v_b, lp_b = s->lp_b;
+        for (int k = 0; k < 6; k++) {
+            mgi_real a = f[k] + s->g_est[k], vb = s->vb[k];
+            s->vb[k] = v_a * vb + v_b * (a + s->a_prev[k]);
+            s->vb_lp[k] = d_a * s->vb_lp[k] + lp_b * (s->vb[k] + vb);
+            s->a_prev[k] = a;
+        }
+    }
+    for (int k = 0; k < 6; k++)
+        acc[k] = -(s->kp[k] * q[k] + s->kd[k] * (s->qd[k] + s->vb_lp[k]) + s->integ[k]) -
+                 s->g_est[k];
+    return flags;
+}
+
+/* q = C+ y, f = C+ a with lanes {gap, accel} per channel: each DOF's two
+ * sums share a register and run over the channels in order. The samples
+ * are stored as the new held set. A NaN or Inf sample makes its lane's sums
+ * non-finite (NaN or Inf times any weight is), so the caller tests one sum
+ * per lane instead of every sample. */
+static void estimate(const mgi_ctrl_six *restrict s, const mgi_real *gap, const mgi_real *accel,
+                     mgi_real (*restrict held)[2], mgi_real qf[6][2])
+{
+    mgi_real acc[6][2] = { { 0, 0 }, { 0, 0 }, { 0, 0 }, { 0, 0 }, { 0, 0 }, { 0, 0 } };
+    for (size_t c = 0; c < s->p.n_ch; c++) {
+        mgi_real y = gap[c], a = accel[c];
+        held[c][0] = y;
+        held[c][1] = a;
+#pragma GCC unroll 6
+        for (int k = 0; k < 6; k++) {
+            acc[k][0] += s->est_w[c][k][0] * y;
+            acc[k][1] += s->est_w[c][k][1] * a;
+        }
+    }
+#pragma GCC unroll 6
+    for (int k = 0; k < 6; k++)
+        qf[k][0] = acc[k][0], qf[k][1] = acc[k][1];
+}
+
+/* The rare step with a non-finite sum: hold the last good value of every
+ * bad sample and estimate again from the merged set. */
+static uint32_t estimate_held(const mgi_ctrl_six *restrict s, const mgi_real *gap,
+                              const mgi_real *accel, mgi_real (*restrict held)[2],
+                              const mgi_real (*old)[2], mgi_real qf[6][2])
+{
+    mgi_real y[MGI_CTRL_SIX_MAX_CH], a[MGI_CTRL_SIX_MAX_CH];
+    uint32_t flags = 0;
+    for (size_t c = 0; c < s->p.n_ch; c++) {
+        y[c] = old[c][0], a[c] = old[c][1];
+        flags |= hold_good(gap + c, y + c, 1) | hold_good(accel + c, a + c, 1);
+    }
+    if (flags)
+        estimate(s, y, a, held, qf);
+    return flags;
+}
+
+/* The first step starts in the steady state of its sample. */
+static void prime_coupled(mgi_ctrl_six *restrict s, const mgi_real q[6], const mgi_real f[6])
+{
+    const mgi_ctrl_six_params *p = &s->p;
+    for (int k = 0; k < 6; k++) {
+        mgi_real g_known = k < 3 ? p->gravity_m_s2[k] : 0;
+        s->q_prev[k] = q[k];
+        s->g_est[k] = p->gravity_estimate_hz > 0 ? -f[k] : g_known;
+        s->f_prev[k] = f[k];
+        s->a_prev[k] = f[k] + s->g_est[k];
+    }
+}
+
+/* Appendix C: acc -= beta (payload DOF acceleration), from the payload
+ * accelerometers (specific force plus the gravity the law uses). */
+static uint32_t payload_feedback(mgi_ctrl_six *restrict s, const mgi_real *pacc, mgi_real acc[6])
+{
+    uint32_t flags = hold_good(pacc, s->pacc_good, s->p.n_ch);
+    for (int k = 0; k < 6; k++) {
+        mgi_real beta = s->p.accel_fb_beta[k];
+        if (beta == 0)
+            continue;
+        mgi_real fp = 0;
+        for (size_t c = 0; c < s->p.n_ch; c++)
+            fp += s->cpinv[k][c] * s->pacc_good[c];
+        acc[k] -= beta * (fp + s->g_est[k]);
+    }
+    return flags;
+}
+
+/* The wrench from the 6x6 mass matrix (mass, then the inertia block: the
+ * zero blocks add nothing) and its allocation to the magnets, two per
+ * register (a zero row past an odd n_mag): force = B+ wrench and the gap
+ * at the mid-interval pose qm, floored at 5 % of nominal. */
+static void allocate(const mgi_ctrl_six *restrict s, const mgi_real acc[6], const mgi_real qm[6],
+                     mgi_real *restrict wrench, mgi_real *restrict force, mgi_real *restrict gap)
+{
+    MGI_CTRL_SIX_ALIGN mgi_real wr[6], ws[6][2], qs[6][2]; /* ws, qs: once per lane */
+#pragma GCC unroll 3
+    for (int i = 0; i < 3; i++) {
+        wr[i] = s->mass6[i][i] * acc[i];
+        wr[3 + i] = s->mass6[3 + i][3] * acc[3] + s->mass6[3 + i][4] * acc[4] +
+                    s->mass6[3 + i][5] * acc[5];
+    }
+#pragma GCC unroll 6
+    for (int k = 0; k < 6; k++) {
+        wrench[k] = wr[k];
+        ws[k][0] = ws[k][1] = wr[k];
+        qs[k][0] = qs[k][1] = qm[k];
+    }
+    for (size_t m = 0; 2 * m < s->p.n_mag; m++) {
+        mgi_real f[2] = { 0, 0 }, d[2] = { 0, 0 };
+#pragma GCC unroll 6
+        for (int k = 0; k < 6; k++)
+            for (int l = 0; l < 2; l++) {
+                f[l] += s->alloc_w[m][k][l] * ws[k][l];
+                d[l] += s->gap_w[m][k][l] * qs[k][l];
+            }
+        for (int l = 0; l < 2; l++) {
+            force[2 * m + (size_t)l] = f[l];
+            gap[2 * m + (size_t)l] =
+                r_max(s->gap0_m[2 * m + (size_t)l] - d[l], s->hmin_m[2 * m + (size_t)l]);
+        }
+    }
+}
+
+static void step_coupled(mgi_ctrl_six *restrict s, const mgi_real *gap, const mgi_real *accel,
+                         const mgi_real *pacc, mgi_ctrl_six_out *restrict out,
+                         mgi_real *restrict force, mgi_real *restrict gap_est)
+{
+    mgi_real(*old)[2] = s->held[s->held_cur], (*held)[2] = s->held[s->held_cur ^ 1u];
+    MGI_CTRL_SIX_ALIGN mgi_real qf[6][2], q[6], f[6], acc[6], qm[6];
+    uint32_t flags = 0;
+    estimate(s, gap, accel, held, qf);
+    if (!finite_sample(qf[0][0] + qf[0][1]))
+        flags = estimate_held(s, gap, accel, held, (const mgi_real(*)[2])old, qf);
+    s->held_cur ^= 1u;
+    for (int k = 0; k < 6; k++)
+        q[k] = qf[k][0], f[k] = qf[k][1];
+    if (!s->primed)
+        prime_coupled(s, q, f);
+    flags |= law_coupled(s, q, f, acc);
+    if (pacc)
+        flags |= payload_feedback(s, pacc, acc);
+    if (flags & MGI_CTRL_SIX_FAULT_INPUT)
+        s->fault_count++;
+    /* Gaps for the inversion at the middle of the hold interval: the
+     * current is held for a period while the gap moves, and the magnets'
+     * negative stiffness would turn that lag into negative damping. */
+    for (int k = 0; k < 6; k++) {
+        out->pose_est[k] = q[k];
+        qm[k] = q[k] + s->half_t * s->qd[k];
+    }
+    allocate(s, acc, qm, out->wrench, force, gap_est);
+    out->flags = flags;
+}
+
+/* One sensor axis of eq (19): q its coordinate, f the measured specific
+ * force along it, g_known the known gravity along it. Returns the commanded
+ * acceleration including gravity support. */
 static mgi_real axis_law(mgi_ctrl_six *s, size_t i, mgi_real q, mgi_real f, mgi_real g_known,
                          uint32_t *flags)
 {
@@ -73,13 +268,10 @@ static mgi_real axis_law(mgi_ctrl_six *s, size_t i, mgi_real q, mgi_real f, mgi_
         s->g_est[i] = s->g_a * s->g_est[i] - s->g_b * (f + s->f_prev[i]);
     mgi_real g = s->g_est[i], a = f + g;
     s->qd[i] = s->d_a * s->qd[i] + s->d_b * (q - s->q_prev[i]);
-    if (p->base_feedforward) {
-        /* The base velocity goes through the same low-pass as the
-         * derivative of q = x - u, so that kd (dq/dt + du/dt) = kd dx/dt
-         * cancels exactly at every frequency (eq 19). */
-        s->vb_prev[i] = s->vb[i];
-        s->vb[i] = s->v_a * s->vb[i] + s->v_b * (a + s->a_prev[i]);
-        s->vb_lp[i] = s->d_a * s->vb_lp[i] + s->lp_b * (s->vb[i] + s->vb_prev[i]);
+    if (p->base_feedforward) { /* as in law_coupled */
+        mgi_real vb = s->vb[i];
+        s->vb[i] = s->v_a * vb + s->v_b * (a + s->a_prev[i]);
+        s->vb_lp[i] = s->d_a * s->vb_lp[i] + s->lp_b * (s->vb[i] + vb);
     }
     mgi_real lim = p->integral_limit_m_s;
     s->integ[i] += s->ki[i] * s->half_t * (q + s->q_prev[i]);
@@ -93,112 +285,22 @@ static mgi_real axis_law(mgi_ctrl_six *s, size_t i, mgi_real q, mgi_real f, mgi_
     return -(s->kp[i] * q + s->kd[i] * (s->qd[i] + s->vb_lp[i]) + s->integ[i]) - g;
 }
 
-/* Null-space preload of opposed pairs, clip of lone magnets. */
-static void preload(const mgi_ctrl_six *s, mgi_real *f, uint32_t *flags)
-{
-    mgi_real bias = s->p.bias_force_n, floor_n = MGI_R(0.05) * bias;
-    for (size_t j = 0; j < s->p.n_mag; j++) {
-        int k = s->pair[j];
-        if (k < 0) {
-            if (f[j] < 0) {
-                f[j] = 0;
-                *flags |= MGI_CTRL_SIX_FORCE_CLIP;
-            }
-        } else if ((size_t)k > j) {
-            mgi_real add = r_max(bias, floor_n - r_min(f[j], f[k]));
-            f[j] += add;
-            f[k] += add;
-        }
-    }
-}
-
-/* i = h sqrt(F / kappa), limited. */
-static void invert(const mgi_ctrl_six *s, mgi_ctrl_six_out *out)
+static void step_independent(mgi_ctrl_six *s, const mgi_real *gap, const mgi_real *accel,
+                             const mgi_real *pacc, mgi_ctrl_six_out *out, mgi_real *force,
+                             mgi_real *gap_est)
 {
     const mgi_ctrl_six_params *p = &s->p;
-    for (size_t j = 0; j < p->n_mag; j++) {
-        mgi_real h = r_max(out->gap_est_m[j], MGI_R(0.05) * p->mag_gap_m[j]);
-        out->gap_est_m[j] = h;
-        mgi_real i = h * r_sqrt(r_max(out->force_n[j], 0) / p->mag_kappa[j]);
-        if (i > p->mag_imax_a[j]) {
-            i = p->mag_imax_a[j];
-            out->flags |= MGI_CTRL_SIX_CURRENT_SAT;
-        }
-        out->current_a[j] = i;
-    }
-}
-
-/* Payload DOF acceleration from the payload accelerometers (specific
- * force plus the gravity the axis law uses), times beta. */
-static mgi_real payload_feedback(const mgi_ctrl_six *s, int k, bool have)
-{
-    mgi_real beta = s->p.accel_fb_beta[k];
-    if (!have || beta == 0)
-        return 0;
-    mgi_real fp = 0;
-    for (size_t c = 0; c < s->p.n_ch; c++)
-        fp += s->cpinv[k][c] * s->pacc_good[c];
-    return beta * (fp + s->g_est[k]);
-}
-
-static void step_coupled(mgi_ctrl_six *s, bool have_pa, mgi_ctrl_six_out *out)
-{
-    const mgi_ctrl_six_params *p = &s->p;
-    /* q = C+ y, f = C+ a, channel by channel with the twelve sums in
-     * registers (each sum still runs over the channels in order). */
-    mgi_real q[6] = { 0, 0, 0, 0, 0, 0 }, f[6] = { 0, 0, 0, 0, 0, 0 }, acc[6];
-    for (size_t c = 0; c < p->n_ch; c++) {
-        mgi_real y = s->y_good[c], a = s->acc_good[c];
-#pragma GCC unroll 6
-        for (int k = 0; k < 6; k++) {
-            q[k] += s->cpinv[k][c] * y;
-            f[k] += s->cpinv[k][c] * a;
-        }
-    }
-    for (int k = 0; k < 6; k++) {
-        mgi_real g = k < 3 ? p->gravity_m_s2[k] : 0;
-        acc[k] = axis_law(s, (size_t)k, q[k], f[k], g, &out->flags);
-        acc[k] -= payload_feedback(s, k, have_pa);
-        out->pose_est[k] = q[k];
-    }
-    /* The 6-long loops are unrolled and the wrench kept in a local: -O2
-     * does neither, and out may alias s for all it knows. */
-    mgi_real wr[6];
-    for (int i = 0; i < 6; i++) {
-        mgi_real w = 0;
-#pragma GCC unroll 6
-        for (int k = 0; k < 6; k++)
-            w += s->mass6[i][k] * acc[k];
-        wr[i] = w;
-        out->wrench[i] = w;
-    }
-    /* Gaps for the inversion at the middle of the hold interval: the
-     * current is held for a period while the gap moves, and the magnets'
-     * negative stiffness would turn that lag into negative damping. */
-    mgi_real qm[6];
-    for (int k = 0; k < 6; k++)
-        qm[k] = q[k] + s->half_t * s->qd[k];
-    for (size_t j = 0; j < p->n_mag; j++) {
-        mgi_real fj = 0, dh = 0;
-#pragma GCC unroll 6
-        for (int k = 0; k < 6; k++) {
-            fj += s->bpinv[j][k] * wr[k];
-            dh += s->bcol[j][k] * qm[k];
-        }
-        out->force_n[j] = fj;
-        out->gap_est_m[j] = p->mag_gap_m[j] - dh;
-    }
-}
-
-static void step_independent(mgi_ctrl_six *s, bool have_pa, mgi_ctrl_six_out *out)
-{
-    const mgi_ctrl_six_params *p = &s->p;
-    mgi_real fa[MGI_CTRL_SIX_MAX_CH], beta = have_pa ? p->accel_fb_beta[0] : 0;
+    uint32_t flags = hold_good(gap, s->y_good, p->n_ch) | hold_good(accel, s->acc_good, p->n_ch);
+    if (pacc)
+        flags |= hold_good(pacc, s->pacc_good, p->n_ch);
+    if (flags)
+        s->fault_count++;
+    mgi_real fa[MGI_CTRL_SIX_MAX_CH], beta = pacc ? p->accel_fb_beta[0] : 0;
     for (size_t c = 0; c < p->n_ch; c++) {
         const mgi_real *d = p->ch_dir[c];
         mgi_real g = d[0] * p->gravity_m_s2[0] + d[1] * p->gravity_m_s2[1] +
                      d[2] * p->gravity_m_s2[2];
-        mgi_real a = axis_law(s, c, s->y_good[c], s->acc_good[c], g, &out->flags);
+        mgi_real a = axis_law(s, c, s->y_good[c], s->acc_good[c], g, &flags);
         a -= beta * (s->pacc_good[c] + s->g_est[c]);
         fa[c] = s->axis_mass[c] * a;
     }
@@ -207,10 +309,52 @@ static void step_independent(mgi_ctrl_six *s, bool have_pa, mgi_ctrl_six_out *ou
     for (size_t j = 0; j < p->n_mag; j++) {
         size_t c = (size_t)s->axis_of_mag[j];
         mgi_real share = s->pair[j] >= 0 ? MGI_R(0.5) : 1;
-        out->force_n[j] = s->axis_sign[j] * share * fa[c];
+        force[j] = s->axis_sign[j] * share * fa[c];
         mgi_real ym = s->y_good[c] + s->half_t * s->qd[c]; /* mid-interval, as coupled */
-        out->gap_est_m[j] = p->mag_gap_m[j] - s->axis_sign[j] * ym;
+        gap_est[j] = r_max(p->mag_gap_m[j] - s->axis_sign[j] * ym, s->hmin_m[j]);
     }
+    out->flags = flags;
+}
+
+/* Null-space preload of opposed pairs, clip of lone magnets. */
+static uint32_t preload(const mgi_ctrl_six *restrict s, mgi_real *restrict f)
+{
+    mgi_real bias = s->p.bias_force_n, floor_n = MGI_R(0.05) * bias;
+    uint32_t flags = 0;
+    for (size_t n = 0; n < s->n_lift; n++) {
+        size_t j = s->lift[n][0], k = s->lift[n][1];
+        mgi_real add = r_max(bias, floor_n - r_min(f[j], f[k]));
+        f[j] += add;
+        f[k] += add;
+    }
+    for (size_t n = 0; n < s->n_lone; n++) {
+        size_t j = s->lone[n];
+        if (f[j] < 0) {
+            f[j] = 0;
+            flags = MGI_CTRL_SIX_FORCE_CLIP;
+        }
+    }
+    return flags;
+}
+
+/* i = h sqrt(F / kappa), limited; h already floored. */
+static uint32_t invert(const mgi_ctrl_six *restrict s, const mgi_real *force, const mgi_real *gap,
+                       mgi_ctrl_six_out *restrict out)
+{
+    const mgi_ctrl_six_params *p = &s->p;
+    uint32_t flags = 0;
+    for (size_t j = 0; j < p->n_mag; j++) {
+        mgi_real h = gap[j], f = force[j];
+        out->gap_est_m[j] = h;
+        out->force_n[j] = f;
+        mgi_real i = h * r_sqrt(r_max(f, 0) / p->mag_kappa[j]);
+        if (i > p->mag_imax_a[j]) {
+            i = p->mag_imax_a[j];
+            flags = MGI_CTRL_SIX_CURRENT_SAT;
+        }
+        out->current_a[j] = i;
+    }
+    return flags;
 }
 
 void mgi_ctrl_six_step(mgi_ctrl_six *s, const mgi_real *gap_m, const mgi_real *accel_m_s2,
@@ -219,16 +363,17 @@ void mgi_ctrl_six_step(mgi_ctrl_six *s, const mgi_real *gap_m, const mgi_real *a
     mgi_ctrl_six_step_pa(s, gap_m, accel_m_s2, NULL, out);
 }
 
+/* force and gap in locals (paired stores, the odd lane included), written
+ * to out once they are final. */
 void mgi_ctrl_six_step_pa(mgi_ctrl_six *s, const mgi_real *gap_m, const mgi_real *accel_m_s2,
                           const mgi_real *payload_accel_m_s2, mgi_ctrl_six_out *out)
 {
-    out->flags = accept(s, gap_m, accel_m_s2, payload_accel_m_s2);
-    bool have_pa = payload_accel_m_s2 != NULL;
+    _Alignas(16) mgi_real force[MGI_CTRL_SIX_MAX_MAG], gap[MGI_CTRL_SIX_MAX_MAG];
     if (s->p.mode == MGI_CTRL_SIX_COUPLED)
-        step_coupled(s, have_pa, out);
+        step_coupled(s, gap_m, accel_m_s2, payload_accel_m_s2, out, force, gap);
     else
-        step_independent(s, have_pa, out);
+        step_independent(s, gap_m, accel_m_s2, payload_accel_m_s2, out, force, gap);
     s->primed = true;
-    preload(s, out->force_n, &out->flags);
-    invert(s, out);
+    uint32_t flags = preload(s, force);
+    out->flags |= flags | invert(s, force, gap, out);
 }

@@ -259,10 +259,40 @@ static void mass_matrix(mgi_ctrl_six *s)
             s->mass6[3 + i][3 + j] = p->inertia_kg_m2[i][j];
 }
 
+/* The step's layouts of the matrices (see ctrl_six.h), the gap floors and
+ * the preload lists: lift (j, pair[j]) for pair[j] > j in j order, clip
+ * the lone magnets; the rest (a second partner) only as pair[] says. */
+static void step_layout(mgi_ctrl_six *s)
+{
+    const mgi_ctrl_six_params *p = &s->p;
+    for (size_t c = 0; c < p->n_ch && p->mode == MGI_CTRL_SIX_COUPLED; c++)
+        for (int k = 0; k < 6; k++)
+            s->est_w[c][k][0] = s->est_w[c][k][1] = s->cpinv[k][c];
+    for (size_t j = 0; j < p->n_mag; j++) {
+        for (int k = 0; k < 6; k++) {
+            s->alloc_w[j / 2][k][j % 2] = s->bpinv[j][k];
+            s->gap_w[j / 2][k][j % 2] = s->bcol[j][k];
+        }
+        s->gap0_m[j] = p->mag_gap_m[j];
+        s->hmin_m[j] = MGI_R(0.05) * p->mag_gap_m[j];
+        if (s->pair[j] < 0)
+            s->lone[s->n_lone++] = (uint8_t)j;
+        else if ((size_t)s->pair[j] > j) {
+            s->lift[s->n_lift][0] = (uint8_t)j;
+            s->lift[s->n_lift++][1] = (uint8_t)s->pair[j];
+        }
+    }
+    for (int k = 0; k < 6; k++)
+        s->ki_half_t[k] = s->ki[k] * s->half_t;
+}
+
 mgi_ctrl_status mgi_ctrl_six_init(mgi_ctrl_six *s, const mgi_ctrl_six_params *p)
 {
-    mgi_ctrl_six z = { 0 };
-    *s = z;
+    /* Zeroed byte by byte: a struct copy this large would be a memset
+     * call, which the freestanding core must not make. */
+    unsigned char *b = (unsigned char *)s;
+    for (size_t i = 0; i < sizeof *s; i++)
+        b[i] = 0;
     s->bad_index = -1;
     if (!p)
         return MGI_CTRL_ARGUMENT_ERROR;
@@ -295,6 +325,7 @@ mgi_ctrl_status mgi_ctrl_six_init(mgi_ctrl_six *s, const mgi_ctrl_six_params *p)
     }
     mass_matrix(s);
     filter_coefficients(s);
+    step_layout(s);
     mgi_ctrl_six_reset(s);
     return MGI_CTRL_OK;
 }
@@ -304,9 +335,11 @@ void mgi_ctrl_six_reset(mgi_ctrl_six *s)
     for (size_t i = 0; i < MGI_CTRL_SIX_MAX_CH; i++) {
         s->q_prev[i] = s->qd[i] = s->integ[i] = 0;
         s->a_prev[i] = s->vb[i] = s->g_est[i] = s->f_prev[i] = 0;
-        s->vb_lp[i] = s->vb_prev[i] = 0;
+        s->vb_lp[i] = 0;
         s->y_good[i] = s->acc_good[i] = s->pacc_good[i] = 0;
+        s->held[0][i][0] = s->held[0][i][1] = s->held[1][i][0] = s->held[1][i][1] = 0;
     }
+    s->held_cur = 0;
     s->primed = false;
     s->fault_count = 0;
 }
