@@ -73,10 +73,25 @@ static uint32_t clamp_coupled(mgi_ctrl_six *restrict s)
     return flags;
 }
 
-/* The eq (19) law of the six DOF, each stage over the six in one loop
- * (state arrays side by side: two DOF per SSE register), the branches on
- * the per-controller options taken once. q, f: DOF pose and specific
- * force; acc: commanded acceleration including gravity support. */
+/* The derivative and the integral of DOF k's q. */
+static inline void pose_filters(mgi_ctrl_six *restrict s, int k, mgi_real q)
+{
+    mgi_real qp = s->q_prev[k];
+    s->qd[k] = s->d_a * s->qd[k] + s->d_b * (q - qp);
+    s->integ[k] += s->ki_half_t[k] * (q + qp);
+    s->q_prev[k] = q;
+}
+
+/* DOF k's commanded acceleration, gravity support included. */
+static inline mgi_real law_out(const mgi_ctrl_six *restrict s, int k, mgi_real q)
+{
+    return -(s->kp[k] * q + s->kd[k] * (s->qd[k] + s->vb_lp[k]) + s->integ[k]) - s->g_est[k];
+}
+
+/* The eq (19) law of the six DOF, in one loop over the six (state arrays
+ * side by side: two DOF per SSE register), the branches on the options
+ * taken once. q, f: DOF pose and specific force; acc: commanded
+ * acceleration including gravity support, again after a clamp. */
 static uint32_t law_coupled(mgi_ctrl_six *restrict s, const mgi_real q[6], const mgi_real f[6],
                             mgi_real acc[6])
 {
@@ -86,29 +101,27 @@ static uint32_t law_coupled(mgi_ctrl_six *restrict s, const mgi_real q[6], const
             s->g_est[k] = s->g_a * s->g_est[k] - s->g_b * (f[k] + s->f_prev[k]);
             s->f_prev[k] = f[k];
         }
-    const mgi_real d_a = s->d_a, d_b = s->d_b;
-    for (int k = 0; k < 6; k++) {
-        mgi_real qp = s->q_prev[k];
-        s->qd[k] = d_a * s->qd[k] + d_b * (q[k] - qp);
-        s->integ[k] += s->ki_half_t[k] * (q[k] + qp);
-        s->q_prev[k] = q[k];
-    }
-    uint32_t flags = clamp_coupled(s);
     if (p->base_feedforward) {
         /* The base velocity goes through the same low-pass as the
          * derivative of q = x - u, so that kd (dq/dt + du/dt) = kd dx/dt
          * cancels exactly at every frequency (eq 19). */
-        const mgi_real v_a = s->v_a, v_b = s->v_b, lp_b = s->lp_b;
         for (int k = 0; k < 6; k++) {
+            pose_filters(s, k, q[k]);
             mgi_real a = f[k] + s->g_est[k], vb = s->vb[k];
-            s->vb[k] = v_a * vb + v_b * (a + s->a_prev[k]);
-            s->vb_lp[k] = d_a * s->vb_lp[k] + lp_b * (s->vb[k] + vb);
+            s->vb[k] = s->v_a * vb + s->v_b * (a + s->a_prev[k]);
+            s->vb_lp[k] = s->d_a * s->vb_lp[k] + s->lp_b * (s->vb[k] + vb);
             s->a_prev[k] = a;
+            acc[k] = law_out(s, k, q[k]);
+        }
+    } else {
+        for (int k = 0; k < 6; k++) {
+            pose_filters(s, k, q[k]);
+            acc[k] = law_out(s, k, q[k]);
         }
     }
-    for (int k = 0; k < 6; k++)
-        acc[k] = -(s->kp[k] * q[k] + s->kd[k] * (s->qd[k] + s->vb_lp[k]) + s->integ[k]) -
-                 s->g_est[k];
+    uint32_t flags = clamp_coupled(s);
+    for (int k = 0; flags && k < 6; k++)
+        acc[k] = law_out(s, k, q[k]);
     return flags;
 }
 
@@ -121,6 +134,7 @@ static void estimate(const mgi_ctrl_six *restrict s, const mgi_real *gap, const 
                      mgi_real (*restrict held)[2], mgi_real qf[6][2])
 {
     mgi_real acc[6][2] = { { 0, 0 }, { 0, 0 }, { 0, 0 }, { 0, 0 }, { 0, 0 }, { 0, 0 } };
+#pragma GCC unroll 2
     for (size_t c = 0; c < s->p.n_ch; c++) {
         mgi_real y = gap[c], a = accel[c];
         held[c][0] = y;
