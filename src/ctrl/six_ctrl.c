@@ -73,13 +73,17 @@ static uint32_t clamp_coupled(mgi_ctrl_six *restrict s)
     return flags;
 }
 
-/* The derivative and the integral of DOF k's q. */
-static inline void pose_filters(mgi_ctrl_six *restrict s, int k, mgi_real q)
+/* The derivative and the integral of DOF k's q. Returns the pose at the
+ * middle of the hold interval, for the gaps of the inversion: the current
+ * is held for a period while the gap moves, and the magnets' negative
+ * stiffness would turn that lag into negative damping. */
+static inline mgi_real pose_filters(mgi_ctrl_six *restrict s, int k, mgi_real q)
 {
     mgi_real qp = s->q_prev[k];
     s->qd[k] = s->d_a * s->qd[k] + s->d_b * (q - qp);
     s->integ[k] += s->ki_half_t[k] * (q + qp);
     s->q_prev[k] = q;
+    return q + s->half_t * s->qd[k];
 }
 
 /* DOF k's commanded acceleration, gravity support included. */
@@ -91,9 +95,10 @@ static inline mgi_real law_out(const mgi_ctrl_six *restrict s, int k, mgi_real q
 /* The eq (19) law of the six DOF, in one loop over the six (state arrays
  * side by side: two DOF per SSE register), the branches on the options
  * taken once. q, f: DOF pose and specific force; acc: commanded
- * acceleration including gravity support, again after a clamp. */
+ * acceleration including gravity support, again after a clamp; qm: the
+ * mid-interval pose. */
 static uint32_t law_coupled(mgi_ctrl_six *restrict s, const mgi_real q[6], const mgi_real f[6],
-                            mgi_real acc[6])
+                            mgi_real acc[6], mgi_real qm[6])
 {
     const mgi_ctrl_six_params *p = &s->p;
     if (p->gravity_estimate_hz > 0)
@@ -106,7 +111,7 @@ static uint32_t law_coupled(mgi_ctrl_six *restrict s, const mgi_real q[6], const
          * derivative of q = x - u, so that kd (dq/dt + du/dt) = kd dx/dt
          * cancels exactly at every frequency (eq 19). */
         for (int k = 0; k < 6; k++) {
-            pose_filters(s, k, q[k]);
+            qm[k] = pose_filters(s, k, q[k]);
             mgi_real a = f[k] + s->g_est[k], vb = s->vb[k];
             s->vb[k] = s->v_a * vb + s->v_b * (a + s->a_prev[k]);
             s->vb_lp[k] = s->d_a * s->vb_lp[k] + s->lp_b * (s->vb[k] + vb);
@@ -115,7 +120,7 @@ static uint32_t law_coupled(mgi_ctrl_six *restrict s, const mgi_real q[6], const
         }
     } else {
         for (int k = 0; k < 6; k++) {
-            pose_filters(s, k, q[k]);
+            qm[k] = pose_filters(s, k, q[k]);
             acc[k] = law_out(s, k, q[k]);
         }
     }
@@ -248,18 +253,13 @@ static void step_coupled(mgi_ctrl_six *restrict s, const mgi_real *gap, const mg
         q[k] = qf[k][0], f[k] = qf[k][1];
     if (!s->primed)
         prime_coupled(s, q, f);
-    flags |= law_coupled(s, q, f, acc);
+    flags |= law_coupled(s, q, f, acc, qm);
     if (pacc)
         flags |= payload_feedback(s, pacc, acc);
     if (flags & MGI_CTRL_SIX_FAULT_INPUT)
         s->fault_count++;
-    /* Gaps for the inversion at the middle of the hold interval: the
-     * current is held for a period while the gap moves, and the magnets'
-     * negative stiffness would turn that lag into negative damping. */
-    for (int k = 0; k < 6; k++) {
+    for (int k = 0; k < 6; k++)
         out->pose_est[k] = q[k];
-        qm[k] = q[k] + s->half_t * s->qd[k];
-    }
     allocate(s, acc, qm, out->wrench, force, gap_est);
     out->flags = flags;
 }
