@@ -52,8 +52,7 @@ static uint32_t hold_good(const mgi_real *x, mgi_real *good, size_t n)
 }
 
 /* Anti-windup, out of the fast path: the sum of |integ| bounds every one
- * (and is NaN when one is), so one test clears all six; the sum in two
- * lanes, DOF 0 2 4 and 1 3 5. */
+ * (and is NaN when one is), so one test clears all six. */
 static uint32_t clamp_coupled(mgi_ctrl_six *restrict s)
 {
     mgi_real lim = s->p.integral_limit_m_s;
@@ -377,12 +376,12 @@ void mgi_ctrl_six_step(mgi_ctrl_six *s, const mgi_real *gap_m, const mgi_real *a
     mgi_ctrl_six_step_pa(s, gap_m, accel_m_s2, NULL, out);
 }
 
-/* force and gap in locals (paired stores, the odd lane included), written
- * to out once they are final. */
+/* force and gap in locals (paired stores, an odd n_mag's spare lane
+ * included), written to out once they are final. */
 void mgi_ctrl_six_step_pa(mgi_ctrl_six *s, const mgi_real *gap_m, const mgi_real *accel_m_s2,
                           const mgi_real *payload_accel_m_s2, mgi_ctrl_six_out *out)
 {
-    _Alignas(16) mgi_real force[MGI_CTRL_SIX_MAX_MAG], gap[MGI_CTRL_SIX_MAX_MAG];
+    MGI_CTRL_SIX_ALIGN mgi_real force[MGI_CTRL_SIX_MAX_MAG], gap[MGI_CTRL_SIX_MAX_MAG];
     if (s->p.mode == MGI_CTRL_SIX_COUPLED)
         step_coupled(s, gap_m, accel_m_s2, payload_accel_m_s2, out, force, gap);
     else
