@@ -208,7 +208,7 @@ static uint32_t payload_feedback(mgi_ctrl_six *restrict s, const mgi_real *pacc,
 static void allocate(const mgi_ctrl_six *restrict s, const mgi_real acc[6], const mgi_real qm[6],
                      mgi_real *restrict wrench, mgi_real *restrict force, mgi_real *restrict gap)
 {
-    MGI_CTRL_SIX_ALIGN mgi_real wr[6], ws[6][2], qs[6][2]; /* ws, qs: once per lane */
+    mgi_real wr[6];
 #pragma GCC unroll 3
     for (int i = 0; i < 3; i++) {
         wr[i] = s->mass6[i][i] * acc[i];
@@ -216,18 +216,15 @@ static void allocate(const mgi_ctrl_six *restrict s, const mgi_real acc[6], cons
                     s->mass6[3 + i][5] * acc[5];
     }
 #pragma GCC unroll 6
-    for (int k = 0; k < 6; k++) {
+    for (int k = 0; k < 6; k++)
         wrench[k] = wr[k];
-        ws[k][0] = ws[k][1] = wr[k];
-        qs[k][0] = qs[k][1] = qm[k];
-    }
     for (size_t m = 0; 2 * m < s->p.n_mag; m++) {
         mgi_real f[2] = { 0, 0 }, d[2] = { 0, 0 };
 #pragma GCC unroll 6
         for (int k = 0; k < 6; k++)
             for (int l = 0; l < 2; l++) {
-                f[l] += s->alloc_w[m][k][l] * ws[k][l];
-                d[l] += s->gap_w[m][k][l] * qs[k][l];
+                f[l] += s->alloc_w[m][k][l] * wr[k];
+                d[l] += s->gap_w[m][k][l] * qm[k];
             }
         for (int l = 0; l < 2; l++) {
             force[2 * m + (size_t)l] = f[l];
