@@ -87,10 +87,11 @@ static void gaps_exact_geometry(void **state)
 }
 
 /* Torque-free tumbling: world angular momentum and kinetic energy are
- * conserved (Euler's equations), the quaternion stays unit. */
-static void torque_free_conservation(void **state)
+ * conserved (Euler's equations), the quaternion stays unit. In principal
+ * axes (diagonal tensor, the step's short path) and in axes turned 30 deg
+ * about x then 40 deg about z (a full tensor, the general path). */
+static void tumble(bool principal)
 {
-    (void)state;
     mgi_six_layout l;
     mgi_rigid6 p;
     mgi_rigid6_base b;
@@ -98,19 +99,43 @@ static void torque_free_conservation(void **state)
     mgi_six_geometry g;
     mgi_error err;
     mgi_six_geometry_default(&g);
-    g.inertia_kg_m2[0] = 0.3, g.inertia_kg_m2[1] = 0.5, g.inertia_kg_m2[2] = 0.8;
     assert_int_equal(mgi_six_layout_make(MGI_SIX_PROTOTYPE_9, &g, &l, &err), MGI_OK);
+    const double d[3] = { 0.3, 0.5, 0.8 }, ax = 30 * MGI_PI / 180, az = 40 * MGI_PI / 180;
+    const double rx[3][3] = { { 1, 0, 0 }, { 0, cos(ax), -sin(ax) }, { 0, sin(ax), cos(ax) } };
+    const double rz[3][3] = { { cos(az), -sin(az), 0 }, { sin(az), cos(az), 0 }, { 0, 0, 1 } };
+    double rr[3][3], in[3][3];
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) {
+            rr[i][j] = 0;
+            for (int k = 0; k < 3; k++)
+                rr[i][j] += principal ? (i == k) * (k == j) : rz[i][k] * rx[k][j];
+        }
+    for (int i = 0; i < 3; i++) /* I = Rr diag(d) Rr^T, made exactly symmetric */
+        for (int j = 0; j <= i; j++) {
+            double v = 0;
+            for (int k = 0; k < 3; k++)
+                v += rr[i][k] * d[k] * rr[j][k];
+            in[i][j] = in[j][i] = (principal && i != j) ? 0.0 : v;
+        }
+    memcpy(l.inertia_kg_m2, in, sizeof in);
     l.stroke_m = 100.0; /* no stops for this test */
     assert_int_equal(mgi_rigid6_init(&p, &l, NULL, NULL, &err), MGI_OK);
     still_base(&b);
     mgi_rigid6_state_nominal(&b, &s);
-    s.w[0] = 0.3, s.w[1] = 2.0, s.w[2] = 0.2; /* near the unstable middle axis */
-    double cur[9] = { 0 }, rot[3][3], h0[3], e0 = 0;
-    const double in[3] = { 0.3, 0.5, 0.8 };
+    /* near the unstable middle axis of the principal frame */
+    for (int i = 0; i < 3; i++)
+        s.w[i] = rr[i][0] * 0.3 + rr[i][1] * 2.0 + rr[i][2] * 0.2;
+    double cur[9] = { 0 }, rot[3][3], h0[3], e0 = 0, w0[3];
+    memcpy(w0, s.w, sizeof w0);
     mgi_quat_to_rot(s.q, rot);
     for (int i = 0; i < 3; i++) {
-        h0[i] = rot[i][0] * in[0] * s.w[0] + rot[i][1] * in[1] * s.w[1] + rot[i][2] * in[2] * s.w[2];
-        e0 += 0.5 * in[i] * s.w[i] * s.w[i];
+        double iw = in[i][0] * s.w[0] + in[i][1] * s.w[1] + in[i][2] * s.w[2];
+        e0 += 0.5 * s.w[i] * iw;
+    }
+    for (int i = 0; i < 3; i++) {
+        h0[i] = 0;
+        for (int j = 0; j < 3; j++)
+            h0[i] += rot[i][j] * (in[j][0] * s.w[0] + in[j][1] * s.w[1] + in[j][2] * s.w[2]);
     }
     double maxq = 0;
     for (int n = 0; n < 20000; n++) { /* 20 s at 1 kHz */
@@ -120,15 +145,24 @@ static void torque_free_conservation(void **state)
     }
     assert_true(maxq < 1e-14);
     mgi_quat_to_rot(s.q, rot);
-    double e1 = 0;
+    double e1 = 0, moved = 0;
     for (int i = 0; i < 3; i++) {
-        double hi = rot[i][0] * in[0] * s.w[0] + rot[i][1] * in[1] * s.w[1] + rot[i][2] * in[2] * s.w[2];
+        double hi = 0;
+        for (int j = 0; j < 3; j++)
+            hi += rot[i][j] * (in[j][0] * s.w[0] + in[j][1] * s.w[1] + in[j][2] * s.w[2]);
         assert_close(hi, h0[i], 1e-7, 1e-9);
-        e1 += 0.5 * in[i] * s.w[i] * s.w[i];
+        e1 += 0.5 * s.w[i] * (in[i][0] * s.w[0] + in[i][1] * s.w[1] + in[i][2] * s.w[2]);
+        moved = fmax(moved, fabs(s.w[i] - w0[i]));
     }
     assert_close(e1, e0, 1e-7, 0);
-    /* It did tumble: the body rate moved far from its start. */
-    assert_true(fabs(s.w[1] - 2.0) > 0.1);
+    assert_true(moved > 0.1); /* it did tumble: the body rate moved far from its start */
+}
+
+static void torque_free_conservation(void **state)
+{
+    (void)state;
+    tumble(true);
+    tumble(false);
 }
 
 /* Drop test: magnets off in 1 g from the nominal pose onto the lower
@@ -197,12 +231,77 @@ static void umbilical_spring(void **state)
     assert_close(ds[9], -1000.0 * 0.001 / 20.0, 1e-12, 0);
 }
 
+/* The classical RK4 formula, written here on the public derivative. */
+static void reference_rk4(const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_rigid6_base *b,
+                          const double *cur, const double g[3], double h)
+{
+    double k[4][13], x0[13], xt[13];
+    const double frac[4] = { 0.0, 0.5, 0.5, 1.0 };
+    memcpy(x0, s, sizeof x0);
+    for (int st = 0; st < 4; st++) {
+        mgi_rigid6_state t;
+        for (int i = 0; i < 13; i++)
+            xt[i] = st ? x0[i] + frac[st] * h * k[st - 1][i] : x0[i];
+        memcpy(&t, xt, sizeof xt);
+        mgi_rigid6_deriv(p, &t, b, cur, g, k[st]);
+    }
+    for (int i = 0; i < 13; i++)
+        x0[i] += h / 6.0 * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i]);
+    memcpy(s, x0, sizeof x0);
+    double n = sqrt(s->q[0] * s->q[0] + s->q[1] * s->q[1] + s->q[2] * s->q[2] + s->q[3] * s->q[3]);
+    for (int i = 0; i < 4; i++)
+        s->q[i] /= n;
+}
+
+/* The step has versions specialised to the named layouts' shapes (and
+ * the generic one for the rest, here prototype-9 with its magnets listed
+ * in another order). Each must be RK4 on the derivative: 200 steps of a
+ * tumbling, translating payload pressed into a stop, with unequal
+ * currents, against the formula above, each step from the same state. */
+static void step_is_rk4_on_every_layout(void **state)
+{
+    (void)state;
+    for (int kind = 0; kind < 3; kind++) {
+        mgi_six_layout l;
+        mgi_rigid6 p;
+        mgi_rigid6_base b;
+        mgi_rigid6_state s, r;
+        mgi_error err;
+        setup(kind == 1 ? MGI_SIX_PUSH_PULL_12 : MGI_SIX_PROTOTYPE_9, &l, &p);
+        if (kind == 2) { /* swap two magnets: no longer grouped by site in order */
+            mgi_six_magnet m = l.mag[0];
+            l.mag[0] = l.mag[4], l.mag[4] = m;
+            assert_int_equal(mgi_rigid6_init(&p, &l, NULL, NULL, &err), MGI_OK);
+        }
+        still_base(&b);
+        mgi_rigid6_state_nominal(&b, &s);
+        s.r[0] = 0.0036, s.r[2] = -0.002; /* x into the stops */
+        s.v[1] = 0.01, s.w[0] = 0.05, s.w[2] = -0.08;
+        double cur[12];
+        for (size_t j = 0; j < l.n_magnets; j++)
+            cur[j] = 1.0 + 0.15 * (double)j;
+        double worst = 0.0;
+        for (int n = 0; n < 200; n++) { /* step by step from the same state */
+            r = s;
+            mgi_rigid6_rk4(&p, &s, &b, &b, &b, cur, g1, 2e-4);
+            reference_rk4(&p, &r, &b, cur, g1, 2e-4);
+            const double *a = s.r, *c = r.r;
+            for (int i = 0; i < 13; i++)
+                worst = fmax(worst, fabs(a[i] - c[i]) / (1e-3 + fabs(c[i])));
+        }
+        print_message("layout %d: worst relative difference %.3g\n", kind, worst);
+        assert_true(worst < 1e-14);
+        assert_true(fabs(r.v[0]) > 1e-3); /* the stop did push */
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(static_equilibrium_1g),   cmocka_unit_test(gaps_exact_geometry),
         cmocka_unit_test(torque_free_conservation), cmocka_unit_test(drop_onto_stops),
         cmocka_unit_test(inertia_rejected),        cmocka_unit_test(umbilical_spring),
+        cmocka_unit_test(step_is_rk4_on_every_layout),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
