@@ -93,39 +93,39 @@ static inline mgi_real law_out(const mgi_ctrl_six *restrict s, int k, mgi_real q
 
 /* The eq (19) law of the six DOF, in one loop over the six (state arrays
  * side by side: two DOF per SSE register), the branches on the options
- * taken once. q, f: DOF pose and specific force; acc: commanded
+ * taken once. qf: DOF pose and specific force; acc: commanded
  * acceleration including gravity support, again after a clamp; qm: the
  * mid-interval pose. */
-static uint32_t law_coupled(mgi_ctrl_six *restrict s, const mgi_real q[6], const mgi_real f[6],
+static uint32_t law_coupled(mgi_ctrl_six *restrict s, const mgi_real qf[6][2],
                             mgi_real acc[6], mgi_real qm[6])
 {
     const mgi_ctrl_six_params *p = &s->p;
     if (p->gravity_estimate_hz > 0)
         for (int k = 0; k < 6; k++) {
-            s->g_est[k] = s->g_a * s->g_est[k] - s->g_b * (f[k] + s->f_prev[k]);
-            s->f_prev[k] = f[k];
+            s->g_est[k] = s->g_a * s->g_est[k] - s->g_b * (qf[k][1] + s->f_prev[k]);
+            s->f_prev[k] = qf[k][1];
         }
     if (p->base_feedforward) {
         /* The base velocity goes through the same low-pass as the
          * derivative of q = x - u, so that kd (dq/dt + du/dt) = kd dx/dt
          * cancels exactly at every frequency (eq 19). */
         for (int k = 0; k < 6; k++) {
-            qm[k] = pose_filters(s, k, q[k]);
-            mgi_real a = f[k] + s->g_est[k], vb = s->vb[k];
+            qm[k] = pose_filters(s, k, qf[k][0]);
+            mgi_real a = qf[k][1] + s->g_est[k], vb = s->vb[k];
             s->vb[k] = s->v_a * vb + s->v_b * (a + s->a_prev[k]);
             s->vb_lp[k] = s->d_a * s->vb_lp[k] + s->lp_b * (s->vb[k] + vb);
             s->a_prev[k] = a;
-            acc[k] = law_out(s, k, q[k]);
+            acc[k] = law_out(s, k, qf[k][0]);
         }
     } else {
         for (int k = 0; k < 6; k++) {
-            qm[k] = pose_filters(s, k, q[k]);
-            acc[k] = law_out(s, k, q[k]);
+            qm[k] = pose_filters(s, k, qf[k][0]);
+            acc[k] = law_out(s, k, qf[k][0]);
         }
     }
     uint32_t flags = clamp_coupled(s);
     for (int k = 0; flags && k < 6; k++)
-        acc[k] = law_out(s, k, q[k]);
+        acc[k] = law_out(s, k, qf[k][0]);
     return flags;
 }
 
@@ -172,15 +172,15 @@ static uint32_t estimate_held(const mgi_ctrl_six *restrict s, const mgi_real *ga
 }
 
 /* The first step starts in the steady state of its sample. */
-static void prime_coupled(mgi_ctrl_six *restrict s, const mgi_real q[6], const mgi_real f[6])
+static void prime_coupled(mgi_ctrl_six *restrict s, const mgi_real qf[6][2])
 {
     const mgi_ctrl_six_params *p = &s->p;
     for (int k = 0; k < 6; k++) {
         mgi_real g_known = k < 3 ? p->gravity_m_s2[k] : 0;
-        s->q_prev[k] = q[k];
-        s->g_est[k] = p->gravity_estimate_hz > 0 ? -f[k] : g_known;
-        s->f_prev[k] = f[k];
-        s->a_prev[k] = f[k] + s->g_est[k];
+        s->q_prev[k] = qf[k][0];
+        s->g_est[k] = p->gravity_estimate_hz > 0 ? -qf[k][1] : g_known;
+        s->f_prev[k] = qf[k][1];
+        s->a_prev[k] = qf[k][1] + s->g_est[k];
     }
 }
 
@@ -239,23 +239,21 @@ static void step_coupled(mgi_ctrl_six *restrict s, const mgi_real *gap, const mg
                          mgi_real *restrict force, mgi_real *restrict gap_est)
 {
     mgi_real(*old)[2] = s->held[s->held_cur], (*held)[2] = s->held[s->held_cur ^ 1u];
-    MGI_CTRL_SIX_ALIGN mgi_real qf[6][2], q[6], f[6], acc[6], qm[6];
+    MGI_CTRL_SIX_ALIGN mgi_real qf[6][2], acc[6], qm[6];
     uint32_t flags = 0;
     estimate(s, gap, accel, held, qf);
     if (!finite_sample(qf[0][0] + qf[0][1]))
         flags = estimate_held(s, gap, accel, held, (const mgi_real(*)[2])old, qf);
     s->held_cur ^= 1u;
-    for (int k = 0; k < 6; k++)
-        q[k] = qf[k][0], f[k] = qf[k][1];
     if (!s->primed)
-        prime_coupled(s, q, f);
-    flags |= law_coupled(s, q, f, acc, qm);
+        prime_coupled(s, qf);
+    flags |= law_coupled(s, qf, acc, qm);
     if (pacc)
         flags |= payload_feedback(s, pacc, acc);
     if (flags & MGI_CTRL_SIX_FAULT_INPUT)
         s->fault_count++;
     for (int k = 0; k < 6; k++)
-        out->pose_est[k] = q[k];
+        out->pose_est[k] = qf[k][0];
     allocate(s, acc, qm, out->wrench, force, gap_est);
     out->flags = flags;
 }
