@@ -104,7 +104,10 @@ typedef struct {
     double t, dt;
     size_t n;
     mgi_six_phasor ph[MGI_SIX_ENV_MAX_LINES]; /* grouped by DOF */
-    size_t dof_end[6]; /* DOF d: ph[dof_end[d-1] .. dof_end[d]-1] */
+    /* Group g: the lines on DOF group_dof[g], ph[group_end[g-1] ..
+     * group_end[g] - 1]; only DOF with lines have a group. */
+    size_t n_groups, group_end[6];
+    int group_dof[6];
 } mgi_six_env;
 
 void mgi_six_env_start(mgi_six_env *e, const mgi_six_env_spec *spec, double dt);

@@ -226,11 +226,16 @@ void mgi_six_env_start(mgi_six_env *e, const mgi_six_env_spec *spec, double dt)
     /* Phasors grouped by DOF, in line order within each: the sums are
      * those of line order, bit for bit, but kept in registers. */
     size_t n = 0;
+    e->n_groups = 0;
     for (int d = 0; d < 6; d++) {
+        size_t n0 = n;
         for (size_t k = 0; k < spec->n_lines; k++)
             if (spec->line[k].dof == d)
                 start_phasor(&spec->line[k], dt, &e->ph[n++]);
-        e->dof_end[d] = n;
+        if (n > n0) {
+            e->group_dof[e->n_groups] = d;
+            e->group_end[e->n_groups++] = n;
+        }
     }
 }
 
@@ -277,9 +282,9 @@ void mgi_six_env_eval(const mgi_six_env *e, int stage, mgi_six_base_motion *m)
     static const mgi_six_base_motion still; /* all zero */
     *m = still; /* inline stores, not a memset call */
     size_t i = 0;
-    for (int d = 0; d < 6; d++) {
+    for (size_t g = 0; g < e->n_groups; g++) {
         double a = 0.0, v = 0.0, x = 0.0;
-        for (; i < e->dof_end[d]; i++) {
+        for (; i < e->group_end[g]; i++) {
             const mgi_six_phasor *p = &e->ph[i];
             double c = p->c, s = p->s;
             if (stage == 1)
@@ -288,7 +293,7 @@ void mgi_six_env_eval(const mgi_six_env *e, int stage, mgi_six_base_motion *m)
                 c = p->c * p->cf - p->s * p->sf, s = p->s * p->cf + p->c * p->sf;
             a += p->amp * c, v += p->vel_amp * s, x += -p->pos_amp * c;
         }
-        add_dof(m, d, a, v, x);
+        add_dof(m, e->group_dof[g], a, v, x);
     }
     const mgi_six_env_spec *sp = e->spec;
     if (!sp->n_pulses && !sp->record[0] && !sp->record[1] && !sp->record[2])

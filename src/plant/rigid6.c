@@ -484,6 +484,10 @@ __attribute__((always_inline)) static inline void rk4_step(
         s->q[i] *= rn;
 }
 
+/* An AVX-512 clone where the CPU has it: the unrolled step spills less
+ * with 32 registers. C11 mode contracts no multiply-add into an FMA, so
+ * both clones compute the same bits. */
+__attribute__((target_clones("avx512f", "default")))
 void mgi_rigid6_rk4_cached(const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_rigid6_pose_cache *c0,
                            const mgi_rigid6_base *b0, const mgi_rigid6_base *bh,
                            const mgi_rigid6_base *b1, const double *current_a, const double g[3],
