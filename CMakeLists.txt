@@ -125,3 +125,7 @@ endif()
 # The frequency-response kernel is a loop across points: let GCC vectorise it
 # fully (the default -O2 cost model is too timid here).
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/analysis/tf.c PROPERTIES COMPILE_OPTIONS "-O3")
+# The 6-DOF loop's x86-64-v4 clones may fuse multiply-adds (C11 mode would
+# not): about 5 % of its time, at the price of last-bit differences
+# between CPUs with and without FMA (docs/design-sixdof.md).
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/plant/rigid6.c ${CMAKE_SOURCE_DIR}/src/sim/six_sim.c PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast")

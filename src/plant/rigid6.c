@@ -435,15 +435,6 @@ void mgi_rigid6_deriv(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_
     deriv_kc2(p, s, b, &c, kc2, g, ds, 0, 0);
 }
 
-void mgi_rigid6_rk4(const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_rigid6_base *b0,
-                    const mgi_rigid6_base *bh, const mgi_rigid6_base *b1,
-                    const double *current_a, const double g[3], double dt)
-{
-    pose_cache c0;
-    pose_prepare(p, s, b0, &c0);
-    mgi_rigid6_rk4_cached(p, s, &c0, b0, bh, b1, current_a, g, dt);
-}
-
 /* One step. np > 0: the layout has np body points, the first np sites,
  * with per magnets each (rigid6.h), so that every loop of the derivative
  * has a trip count known at compile time and unrolls into registers;
@@ -484,10 +475,13 @@ __attribute__((always_inline)) static inline void rk4_step(
         s->q[i] *= rn;
 }
 
-/* An AVX-512 clone where the CPU has it: the unrolled step spills less
- * with 32 registers. C11 mode contracts no multiply-add into an FMA, so
- * both clones compute the same bits. */
-__attribute__((target_clones("avx512f", "default")))
+/* An x86-64-v4 clone where the CPU has it: the unrolled step spills less
+ * with AVX-512's 32 registers, and its multiply-adds fuse (this file is
+ * built with -ffp-contract=fast), about 5 % of the 6-DOF loop. Fused
+ * products round once, so such a CPU's results differ from the baseline
+ * build's in the last bits (docs/design-sixdof.md); a given machine
+ * always computes the same ones. */
+__attribute__((target_clones("arch=x86-64-v4", "default")))
 void mgi_rigid6_rk4_cached(const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_rigid6_pose_cache *c0,
                            const mgi_rigid6_base *b0, const mgi_rigid6_base *bh,
                            const mgi_rigid6_base *b1, const double *current_a, const double g[3],
@@ -499,6 +493,17 @@ void mgi_rigid6_rk4_cached(const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_r
         rk4_step(p, s, c0, b0, bh, b1, current_a, g, dt, 3, 4);
     else
         rk4_step(p, s, c0, b0, bh, b1, current_a, g, dt, 0, 0);
+}
+
+/* After the clones' definition: clang will not multiversion a function
+ * already called. */
+void mgi_rigid6_rk4(const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_rigid6_base *b0,
+                    const mgi_rigid6_base *bh, const mgi_rigid6_base *b1,
+                    const double *current_a, const double g[3], double dt)
+{
+    pose_cache c0;
+    pose_prepare(p, s, b0, &c0);
+    mgi_rigid6_rk4_cached(p, s, &c0, b0, bh, b1, current_a, g, dt);
 }
 
 void mgi_rigid6_measure(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
