@@ -6,8 +6,8 @@
  * CASE (optional) runs one closed loop only, for callgrind: coupled,
  * independent or noisy.
  *
- * Prints simulated seconds per CPU second (best and median of 7 runs; one
- * run with CASE) and ns per controller step, one "key value" line each
+ * Prints simulated seconds per CPU second (best and median of 15 runs;
+ * one run with CASE) and ns per controller step, one "key value" line each
  * (parsed by scripts/bench.d/50-six.sh).
  * Targets (issue 4): >= 500x real time, coupled step <= 1000 ns. */
 #include <math.h>
@@ -64,7 +64,7 @@ static int closed_loop(mgi_ctrl_six_mode mode, bool noisy, double seconds, int r
     mgi_six_scenario *sc = malloc(sizeof *sc);
     mgi_six_summary sum;
     mgi_error err;
-    double cpu[16];
+    double cpu[15];
     if (!sc || lab_scenario(sc, mode, noisy))
         return 1;
     sc->duration_s = seconds;
@@ -137,7 +137,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "bench_six_closed_loop: CASE '%s' is not coupled, independent or noisy\n", c);
         return 2;
     }
-    enum { RUNS = 7 };
+    enum { RUNS = 15 };
     int rc = closed_loop(MGI_CTRL_SIX_COUPLED, false, seconds, RUNS) ||
              closed_loop(MGI_CTRL_SIX_INDEPENDENT, false, seconds, RUNS) ||
              closed_loop(MGI_CTRL_SIX_COUPLED, true, seconds, RUNS) ||

@@ -3,7 +3,7 @@
 # controller step, beside scipy.signal.lsim of the 12-state linearised
 # closed loop (six decoupled eq (19) DOF) over the same number of samples.
 cmake --build "$BUILD" --target bench_six_closed_loop >/dev/null
-SECONDS_SIM=60
+SECONDS_SIM=20
 echo "== 6-DOF closed loop, $SECONDS_SIM s simulated at 5 kHz"
 C=$("$BUILD/bench_six_closed_loop" $SECONDS_SIM)
 echo "$C" | sed 's/^/  /'
