@@ -48,6 +48,7 @@ typedef struct {
 } mgi_rigid6_state;
 
 #define MGI_RIGID6_MAX_POINTS (MGI_SIX_MAX_MAGNETS + MGI_SIX_MAX_SITES)
+#define MGI_RIGID6_LANES 4 /* points per vector in the named layouts' step */
 
 /* Forces are evaluated in base axes, where pole faces, pull directions and
  * stops are constant; armature and site points that coincide are rotated
@@ -74,6 +75,12 @@ typedef struct {
      * magnets: their counts (the step has versions for the named
      * layouts), else 0. */
     size_t uniform_points, uniform_per_point;
+    /* A uniform layout (at most MGI_RIGID6_LANES points and magnets per
+     * point) by lane = point: coordinates, and by magnet slot m the pole
+     * constant and direction; padding lanes pull nothing, touch no stop. */
+    double lane_pt[3][MGI_RIGID6_LANES], lane_lim2[MGI_RIGID6_LANES];
+    double lane_c0[MGI_RIGID6_LANES][MGI_RIGID6_LANES];
+    double lane_dir[MGI_RIGID6_LANES][3][MGI_RIGID6_LANES];
     double mass_kg, inv_mass, inertia[3][3];
     double inv_inertia[3][3];
     bool principal; /* body axes are principal: both tensors diagonal */

@@ -158,8 +158,23 @@ mgi_status mgi_rigid6_init(mgi_rigid6 *p, const mgi_six_layout *l, const double 
     bool uniform = p->n_points == l->n_sites && per > 0;
     for (size_t k = 0; uniform && k < p->n_points; k++)
         uniform = p->point_end[k] == (k + 1) * per && p->site_point[k] == (int)k;
+    uniform = uniform && p->n_points <= MGI_RIGID6_LANES && per <= MGI_RIGID6_LANES;
     p->uniform_points = uniform ? p->n_points : 0;
     p->uniform_per_point = uniform ? per : 0;
+    double lim = 0.5 * l->stroke_m;
+    for (size_t k = 0; uniform && k < MGI_RIGID6_LANES; k++) { /* padding: no force, no stop */
+        bool real = k < p->n_points;
+        for (int a = 0; a < 3; a++)
+            p->lane_pt[a][k] = real ? p->point[k][a] : 0.0;
+        p->lane_lim2[k] = real ? lim * lim : INFINITY;
+        for (size_t m = 0; m < MGI_RIGID6_LANES; m++) {
+            size_t j = k * per + m;
+            bool mag = real && m < per;
+            p->lane_c0[m][k] = mag ? p->hot_c0[j] : 1.0;
+            for (int a = 0; a < 3; a++)
+                p->lane_dir[m][a][k] = mag ? p->hot_dir[j][a] : 0.0;
+        }
+    }
     p->mass_kg = l->mass_kg;
     p->inv_mass = 1.0 / l->mass_kg;
     memcpy(p->inertia, l->inertia_kg_m2, sizeof p->inertia);
@@ -192,12 +207,10 @@ void mgi_rigid6_state_nominal(const mgi_rigid6_base *b, mgi_rigid6_state *s)
 
 typedef mgi_rigid6_pose_cache pose_cache;
 
-/* np: the number of body points when the caller knows it at compile
- * time (a specialised step, below), else 0. */
-__attribute__((always_inline)) static inline void pose_points(const mgi_rigid6 *p,
-                                                              const mgi_rigid6_state *s,
-                                                              const mgi_rigid6_base *b,
-                                                              pose_cache *c, size_t np)
+/* The payload's frame relative to the base: rot, rrel, r_b. */
+__attribute__((always_inline)) static inline void pose_frame(const mgi_rigid6_state *s,
+                                                             const mgi_rigid6_base *b,
+                                                             pose_cache *c)
 {
     quat_to_rot(s->q, c->rot);
     double dr[3] = { s->r[0] - b->pos_m[0], s->r[1] - b->pos_m[1], s->r[2] - b->pos_m[2] };
@@ -212,6 +225,16 @@ __attribute__((always_inline)) static inline void pose_points(const mgi_rigid6 *
         c->rrel = (const double (*)[3])c->rrel_buf;
         mattvec(b->rot, dr, c->r_b);
     }
+}
+
+/* np: the number of body points when the caller knows it at compile
+ * time (a specialised step, below), else 0. */
+__attribute__((always_inline)) static inline void pose_points(const mgi_rigid6 *p,
+                                                              const mgi_rigid6_state *s,
+                                                              const mgi_rigid6_base *b,
+                                                              pose_cache *c, size_t np)
+{
+    pose_frame(s, b, c);
     double rb0 = c->r_b[0], rb1 = c->r_b[1], rb2 = c->r_b[2];
     np = np ? np : p->n_points;
 #pragma GCC unroll 4
@@ -306,11 +329,12 @@ static void site_rate(const mgi_rigid6_state *s, const mgi_rigid6_base *b, const
  * would otherwise spill the hot derivative. */
 __attribute__((noinline)) static void site_stops(const mgi_rigid6 *p, const mgi_rigid6_state *s,
                                                  const mgi_rigid6_base *b, const pose_cache *c,
-                                                 size_t si, const double rel[3], double force[3],
+                                                 size_t si, const double arm[3],
+                                                 const double rel[3], double force[3],
                                                  double torque[3])
 {
     const mgi_six_layout *l = p->layout;
-    const double *arm = c->arm[p->site_point[si]], *pos = l->site[si].pos_m;
+    const double *pos = l->site[si].pos_m;
     double lim = 0.5 * l->stroke_m, vrel[3];
     bool have_rate = false;
     for (int a = 0; a < 3; a++) {
@@ -341,7 +365,7 @@ __attribute__((always_inline)) static inline void stop_forces(const mgi_rigid6 *
         const double *pt = c->pt[p->site_point[si]], *pos = l->site[si].pos_m;
         double rel[3] = { pt[0] - pos[0], pt[1] - pos[1], pt[2] - pos[2] };
         if (dot3(rel, rel) > lim * lim) /* else |axis . rel| <= |rel|: no contact */
-            site_stops(p, s, b, c, si, rel, force, torque);
+            site_stops(p, s, b, c, si, c->arm[p->site_point[si]], rel, force, torque);
     }
 }
 
@@ -371,6 +395,57 @@ __attribute__((noinline)) static void umbilical(const mgi_rigid6 *p, const mgi_r
     }
 }
 
+/* --- the named layouts' lanes ------------------------------------------
+ * A uniform layout's sites are at most four: the derivative then runs the
+ * points as the lanes of GCC's generic 4-wide vectors (one AVX register
+ * in the x86-64-v4 clone, two SSE2 ones by default), each lane doing the
+ * scalar path's arithmetic for its point: arm, position, its magnets by
+ * slot, their force, its torque, the stop screen. The lanes are
+ * independent, so the stage's chain is no longer; only the final sums
+ * across points add a level. */
+typedef double v4d __attribute__((vector_size(32)));
+typedef double v4d_mem __attribute__((vector_size(32), aligned(8), may_alias));
+typedef long long v4l __attribute__((vector_size(32)));
+#define LD4(ptr) ((v4d)(*(const v4d_mem *)(const void *)(ptr)))
+#define SPLAT4(x) ((v4d){ (x), (x), (x), (x) })
+#define HSUM4(v) (((v)[0] + (v)[1]) + ((v)[2] + (v)[3]))
+
+__attribute__((always_inline)) static inline void lane_forces(
+    const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b, const pose_cache *c,
+    const double (*kc2)[MGI_RIGID6_LANES], double force[3], double torque[3], size_t np, size_t per)
+{
+    const double (*R)[3] = c->rrel;
+    const v4d px = LD4(p->lane_pt[0]), py = LD4(p->lane_pt[1]), pz = LD4(p->lane_pt[2]);
+    const v4d ax = SPLAT4(R[0][0]) * px + SPLAT4(R[0][1]) * py + SPLAT4(R[0][2]) * pz;
+    const v4d ay = SPLAT4(R[1][0]) * px + SPLAT4(R[1][1]) * py + SPLAT4(R[1][2]) * pz;
+    const v4d az = SPLAT4(R[2][0]) * px + SPLAT4(R[2][1]) * py + SPLAT4(R[2][2]) * pz;
+    const v4d qx = SPLAT4(c->r_b[0]) + ax, qy = SPLAT4(c->r_b[1]) + ay, qz = SPLAT4(c->r_b[2]) + az;
+    const v4d hmin = SPLAT4(p->min_gap_m);
+    v4d fx = SPLAT4(0.0), fy = fx, fz = fx;
+#pragma GCC unroll 4
+    for (size_t m = 0; m < per; m++) {
+        const v4d dx = LD4(p->lane_dir[m][0]), dy = LD4(p->lane_dir[m][1]);
+        const v4d dz = LD4(p->lane_dir[m][2]);
+        v4d h = LD4(p->lane_c0[m]) - dx * qx - dy * qy - dz * qz;
+        v4l big = h > hmin;
+        h = (v4d)((big & (v4l)h) | (~big & (v4l)hmin));
+        v4d f = LD4(kc2[m]) / (h * h);
+        fx += f * dx, fy += f * dy, fz += f * dz;
+    }
+    const v4d tx = ay * fz - az * fy, ty = az * fx - ax * fz, tz = ax * fy - ay * fx;
+    force[0] = HSUM4(fx), force[1] = HSUM4(fy), force[2] = HSUM4(fz);
+    torque[0] = HSUM4(tx), torque[1] = HSUM4(ty), torque[2] = HSUM4(tz);
+    const v4d rx = qx - px, ry = qy - py, rz = qz - pz; /* a site's point is its centre */
+    const v4l near = rx * rx + ry * ry + rz * rz > LD4(p->lane_lim2);
+#pragma GCC unroll 4
+    for (size_t k = 0; k < np; k++) {
+        if (!near[k]) /* |axis . rel| <= |rel|: no contact */
+            continue;
+        const double arm[3] = { ax[k], ay[k], az[k] }, rel[3] = { rx[k], ry[k], rz[k] };
+        site_stops(p, s, b, c, k, arm, rel, force, torque);
+    }
+}
+
 /* The derivative with kc2 = kappa i^2 per magnet already formed; np, per:
  * see rk4_step. */
 __attribute__((always_inline)) static inline void deriv_kc2(const mgi_rigid6 *p,
@@ -381,8 +456,12 @@ __attribute__((always_inline)) static inline void deriv_kc2(const mgi_rigid6 *p,
                                                             double *ds, size_t np, size_t per)
 {
     double fb[3] = { 0, 0, 0 }, tb[3] = { 0, 0, 0 }; /* base axes, about the CG */
-    magnet_forces(p, c, kc2, fb, tb, np, per);
-    stop_forces(p, s, b, c, fb, tb, np);
+    if (np) { /* kc2 by slot and lane */
+        lane_forces(p, s, b, c, (const double (*)[MGI_RIGID6_LANES])kc2, fb, tb, np, per);
+    } else {
+        magnet_forces(p, c, kc2, fb, tb, 0, 0);
+        stop_forces(p, s, b, c, fb, tb, 0);
+    }
     if (p->has_umbilical)
         umbilical(p, s, b, c, fb, tb);
     double fw[3], tbody[3], iw[3], gyro[3];
@@ -425,6 +504,18 @@ static void kappa_i2(const mgi_rigid6 *p, const double *current_a, double *kc2)
     }
 }
 
+/* The same by slot m and lane (point) k, zero in the padding. */
+static inline void kappa_i2_lanes(const mgi_rigid6 *p, const double *current_a,
+                                  double (*kc2)[MGI_RIGID6_LANES], size_t np, size_t per)
+{
+    for (size_t m = 0; m < per; m++)
+        for (size_t k = 0; k < MGI_RIGID6_LANES; k++) {
+            size_t j = k * per + m;
+            double i = k < np ? current_a[p->hot_src[j]] : 0.0;
+            kc2[m][k] = k < np ? p->hot_kappa[j] * i * i : 0.0;
+        }
+}
+
 void mgi_rigid6_deriv(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
                       const double *current_a, const double g[3], double *ds)
 {
@@ -449,8 +540,11 @@ __attribute__((always_inline)) static inline void rk4_step(
      * would not, and their loop overhead is as large as their work. */
     const mgi_rigid6_base *base[4] = { b0, bh, bh, b1 };
     const double step[4] = { 0.0, 0.5 * dt, 0.5 * dt, dt };
-    double k[4][13], kc2[MGI_SIX_MAX_MAGNETS];
-    kappa_i2(p, current_a, kc2);
+    double k[4][13], kc2[MGI_SIX_MAX_MAGNETS + MGI_RIGID6_LANES * MGI_RIGID6_LANES];
+    if (np)
+        kappa_i2_lanes(p, current_a, (double (*)[MGI_RIGID6_LANES])kc2, np, per);
+    else
+        kappa_i2(p, current_a, kc2);
     const double *x = s->r; /* the struct is 13 contiguous doubles */
     deriv_kc2(p, s, b0, c0, kc2, g, k[0], np, per);
     mgi_rigid6_state t;
@@ -462,7 +556,10 @@ __attribute__((always_inline)) static inline void rk4_step(
 #pragma GCC unroll 13
         for (int i = 0; i < 13; i++)
             tx[i] = x[i] + hs * kp[i];
-        pose_points(p, &t, base[st], &c, np);
+        if (np) /* the lanes form their points themselves */
+            pose_frame(&t, base[st], &c);
+        else
+            pose_points(p, &t, base[st], &c, 0);
         deriv_kc2(p, &t, base[st], &c, kc2, g, k[st], np, per);
     }
     double *y = s->r, h6 = dt / 6.0;
