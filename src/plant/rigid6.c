@@ -566,8 +566,11 @@ __attribute__((always_inline)) static inline void rk4_step(
 #pragma GCC unroll 13
     for (int i = 0; i < 13; i++)
         y[i] += h6 * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i]);
-    double n = sqrt(s->q[0] * s->q[0] + s->q[1] * s->q[1] + s->q[2] * s->q[2] + s->q[3] * s->q[3]);
-    double rn = 1.0 / n;
+    /* Renormalise q. A step leaves |q|^2 = 1 + e with |e| ~ 1e-16, where
+     * one Newton step for 1/sqrt, (3 - |q|^2)/2, is exact to O(e^2): the
+     * sqrt and the division leave the step's serial chain. */
+    double n2 = s->q[0] * s->q[0] + s->q[1] * s->q[1] + s->q[2] * s->q[2] + s->q[3] * s->q[3];
+    double rn = fabs(n2 - 1.0) < 1e-6 ? 0.5 * (3.0 - n2) : 1.0 / sqrt(n2);
     for (int i = 0; i < 4; i++)
         s->q[i] *= rn;
 }
