@@ -408,7 +408,22 @@ typedef double v4d_mem __attribute__((vector_size(32), aligned(8), may_alias));
 typedef long long v4l __attribute__((vector_size(32)));
 #define LD4(ptr) ((v4d)(*(const v4d_mem *)(const void *)(ptr)))
 #define SPLAT4(x) ((v4d){ (x), (x), (x), (x) })
-#define HSUM4(v) (((v)[0] + (v)[1]) + ((v)[2] + (v)[3]))
+#if defined(__clang__)
+#define SHUF4(a, b, i, j, k, l) __builtin_shufflevector((a), (b), i, j, k, l)
+#else
+#define SHUF4(a, b, i, j, k, l) __builtin_shuffle((a), (b), (v4l){ i, j, k, l })
+#endif
+
+/* The lane sums of a, b, c, d, each paired as (0 + 1) + (2 + 3), in one
+ * vector: six shuffles and three adds instead of four lane extractions
+ * each (a macro: vector arguments would change the baseline ABI). */
+#define HSUM4X4(a, b, c, d, out)                                                              \
+    do {                                                                                      \
+        v4d ab_ = SHUF4(a, b, 0, 4, 2, 6) + SHUF4(a, b, 1, 5, 3, 7); /* a01 b01 a23 b23 */ \
+        v4d cd_ = SHUF4(c, d, 0, 4, 2, 6) + SHUF4(c, d, 1, 5, 3, 7);                       \
+        v4d r_ = SHUF4(ab_, cd_, 0, 1, 4, 5) + SHUF4(ab_, cd_, 2, 3, 6, 7);                \
+        (out)[0] = r_[0], (out)[1] = r_[1], (out)[2] = r_[2], (out)[3] = r_[3];            \
+    } while (0)
 
 __attribute__((always_inline)) static inline void lane_forces(
     const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b, const pose_cache *c,
@@ -433,8 +448,12 @@ __attribute__((always_inline)) static inline void lane_forces(
         fx += f * dx, fy += f * dy, fz += f * dz;
     }
     const v4d tx = ay * fz - az * fy, ty = az * fx - ax * fz, tz = ax * fy - ay * fx;
-    force[0] = HSUM4(fx), force[1] = HSUM4(fy), force[2] = HSUM4(fz);
-    torque[0] = HSUM4(tx), torque[1] = HSUM4(ty), torque[2] = HSUM4(tz);
+    double s1[4], s2[4];
+    const v4d zero = SPLAT4(0.0);
+    HSUM4X4(fx, fy, fz, tx, s1);
+    HSUM4X4(ty, tz, zero, zero, s2);
+    force[0] = s1[0], force[1] = s1[1], force[2] = s1[2];
+    torque[0] = s1[3], torque[1] = s2[0], torque[2] = s2[1];
     const v4d rx = qx - px, ry = qy - py, rz = qz - pz; /* a site's point is its centre */
     const v4l near = rx * rx + ry * ry + rz * rz > LD4(p->lane_lim2);
 #pragma GCC unroll 4
