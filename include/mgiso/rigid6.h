@@ -81,6 +81,7 @@ typedef struct {
     double lane_pt[3][MGI_RIGID6_LANES], lane_lim2[MGI_RIGID6_LANES];
     double lane_c0[MGI_RIGID6_LANES][MGI_RIGID6_LANES];
     double lane_dir[MGI_RIGID6_LANES][3][MGI_RIGID6_LANES];
+    double lane_axis[3][3][MGI_RIGID6_LANES]; /* site axis a, component e */
     double mass_kg, inv_mass, inertia[3][3];
     double inv_inertia[3][3];
     bool principal; /* body axes are principal: both tensors diagonal */
@@ -99,6 +100,8 @@ typedef struct {
     double rrel_buf[3][3];   /* body to base, when the base is tilted */
     const double (*rrel)[3]; /* body to base: rot itself on a level base */
     double r_b[3];           /* CG relative to the base origin, base axes */
+    /* The points (not filled for a uniform layout, whose step and
+     * measurements form them by lane). */
     double arm[MGI_RIGID6_MAX_POINTS][3];
     double pt[MGI_RIGID6_MAX_POINTS][3]; /* r_b + arm */
 } mgi_rigid6_pose_cache;

@@ -167,6 +167,9 @@ mgi_status mgi_rigid6_init(mgi_rigid6 *p, const mgi_six_layout *l, const double 
         for (int a = 0; a < 3; a++)
             p->lane_pt[a][k] = real ? p->point[k][a] : 0.0;
         p->lane_lim2[k] = real ? lim * lim : INFINITY;
+        for (int a = 0; a < 3; a++)
+            for (int e = 0; e < 3; e++)
+                p->lane_axis[a][e][k] = real ? l->site[k].axis[a][e] : 0.0;
         for (size_t m = 0; m < MGI_RIGID6_LANES; m++) {
             size_t j = k * per + m;
             bool mag = real && m < per;
@@ -407,6 +410,7 @@ typedef double v4d __attribute__((vector_size(32)));
 typedef double v4d_mem __attribute__((vector_size(32), aligned(8), may_alias));
 typedef long long v4l __attribute__((vector_size(32)));
 #define LD4(ptr) ((v4d)(*(const v4d_mem *)(const void *)(ptr)))
+#define STORE4(ptr, x) (*(v4d_mem *)(void *)(ptr) = (x))
 #define SPLAT4(x) ((v4d){ (x), (x), (x), (x) })
 #if defined(__clang__)
 #define SHUF4(a, b, i, j, k, l) __builtin_shufflevector((a), (b), i, j, k, l)
@@ -425,16 +429,22 @@ typedef long long v4l __attribute__((vector_size(32)));
         (out)[0] = r_[0], (out)[1] = r_[1], (out)[2] = r_[2], (out)[3] = r_[3];            \
     } while (0)
 
+/* The points by lane: body coordinates p, arms a = Rrel p and positions
+ * q = r_b + a (base axes), as locals of the caller. */
+#define LANE_POINTS(p, c)                                                                      \
+    const double (*R)[3] = (c)->rrel;                                                          \
+    const v4d px = LD4((p)->lane_pt[0]), py = LD4((p)->lane_pt[1]), pz = LD4((p)->lane_pt[2]); \
+    const v4d ax = SPLAT4(R[0][0]) * px + SPLAT4(R[0][1]) * py + SPLAT4(R[0][2]) * pz;         \
+    const v4d ay = SPLAT4(R[1][0]) * px + SPLAT4(R[1][1]) * py + SPLAT4(R[1][2]) * pz;         \
+    const v4d az = SPLAT4(R[2][0]) * px + SPLAT4(R[2][1]) * py + SPLAT4(R[2][2]) * pz;         \
+    const v4d qx = SPLAT4((c)->r_b[0]) + ax, qy = SPLAT4((c)->r_b[1]) + ay;                    \
+    const v4d qz = SPLAT4((c)->r_b[2]) + az
+
 __attribute__((always_inline)) static inline void lane_forces(
     const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b, const pose_cache *c,
     const double (*kc2)[MGI_RIGID6_LANES], double force[3], double torque[3], size_t np, size_t per)
 {
-    const double (*R)[3] = c->rrel;
-    const v4d px = LD4(p->lane_pt[0]), py = LD4(p->lane_pt[1]), pz = LD4(p->lane_pt[2]);
-    const v4d ax = SPLAT4(R[0][0]) * px + SPLAT4(R[0][1]) * py + SPLAT4(R[0][2]) * pz;
-    const v4d ay = SPLAT4(R[1][0]) * px + SPLAT4(R[1][1]) * py + SPLAT4(R[1][2]) * pz;
-    const v4d az = SPLAT4(R[2][0]) * px + SPLAT4(R[2][1]) * py + SPLAT4(R[2][2]) * pz;
-    const v4d qx = SPLAT4(c->r_b[0]) + ax, qy = SPLAT4(c->r_b[1]) + ay, qz = SPLAT4(c->r_b[2]) + az;
+    LANE_POINTS(p, c);
     const v4d hmin = SPLAT4(p->min_gap_m);
     v4d fx = SPLAT4(0.0), fy = fx, fz = fx;
 #pragma GCC unroll 4
@@ -625,18 +635,41 @@ void mgi_rigid6_rk4(const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_rigid6_b
     mgi_rigid6_rk4_cached(p, s, &c0, b0, bh, b1, current_a, g, dt);
 }
 
-void mgi_rigid6_measure(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
-                        double *gap_m, double *disp_m)
+/* The measurements of a uniform layout by lane (c: the frame only). */
+static void measure_lanes(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
+                          mgi_rigid6_pose_cache *c, double *gap_m, double *disp_m)
 {
-    pose_cache c;
-    mgi_rigid6_measure_cached(p, s, b, &c, gap_m, disp_m);
+    size_t np = p->uniform_points, per = p->uniform_per_point;
+    double v[MGI_RIGID6_LANES];
+    pose_frame(s, b, c);
+    LANE_POINTS(p, c);
+    (void)ax, (void)ay, (void)az;
+    for (size_t m = 0; gap_m && m < per; m++) {
+        const v4d dx = LD4(p->lane_dir[m][0]), dy = LD4(p->lane_dir[m][1]);
+        const v4d dz = LD4(p->lane_dir[m][2]);
+        STORE4(v, LD4(p->lane_c0[m]) - dx * qx - dy * qy - dz * qz);
+        for (size_t k = 0; k < np; k++)
+            gap_m[p->hot_src[k * per + m]] = v[k];
+    }
+    const v4d rx = qx - px, ry = qy - py, rz = qz - pz;
+    for (int a = 0; disp_m && a < 3; a++) {
+        STORE4(v, LD4(p->lane_axis[a][0]) * rx + LD4(p->lane_axis[a][1]) * ry +
+                      LD4(p->lane_axis[a][2]) * rz);
+        for (size_t k = 0; k < np; k++)
+            disp_m[3 * k + (size_t)a] = v[k];
+    }
 }
 
+__attribute__((target_clones("arch=x86-64-v4", "default")))
 void mgi_rigid6_measure_cached(const mgi_rigid6 *p, const mgi_rigid6_state *s,
                                const mgi_rigid6_base *b, mgi_rigid6_pose_cache *c, double *gap_m,
                                double *disp_m)
 {
     const mgi_six_layout *l = p->layout;
+    if (p->uniform_points) {
+        measure_lanes(p, s, b, c, gap_m, disp_m);
+        return;
+    }
     pose_prepare(p, s, b, c);
     for (size_t j = 0; gap_m && j < l->n_magnets; j++)
         gap_m[j] = gap_of(p, c, j);
@@ -646,6 +679,13 @@ void mgi_rigid6_measure_cached(const mgi_rigid6 *p, const mgi_rigid6_state *s,
         for (int a = 0; a < 3; a++)
             disp_m[3 * si + (size_t)a] = dot3(l->site[si].axis[a], rel);
     }
+}
+
+void mgi_rigid6_measure(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
+                        double *gap_m, double *disp_m)
+{
+    pose_cache c;
+    mgi_rigid6_measure_cached(p, s, b, &c, gap_m, disp_m);
 }
 
 void mgi_rigid6_gaps(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
