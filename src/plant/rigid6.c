@@ -636,8 +636,11 @@ void mgi_rigid6_rk4(const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_rigid6_b
 }
 
 /* The measurements of a uniform layout by lane (c: the frame only). */
-static void measure_lanes(const mgi_rigid6 *p, const mgi_rigid6_state *s, const mgi_rigid6_base *b,
-                          mgi_rigid6_pose_cache *c, double *gap_m, double *disp_m)
+__attribute__((always_inline)) static inline void measure_lanes(const mgi_rigid6 *p,
+                                                                const mgi_rigid6_state *s,
+                                                                const mgi_rigid6_base *b,
+                                                                mgi_rigid6_pose_cache *c,
+                                                                double *gap_m, double *disp_m)
 {
     size_t np = p->uniform_points, per = p->uniform_per_point;
     double v[MGI_RIGID6_LANES];
