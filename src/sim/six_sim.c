@@ -95,6 +95,9 @@ mgi_status mgi_six_scenario_check(const mgi_six_scenario *s, mgi_error *err)
 
 /* --- the loop ---------------------------------------------------------- */
 
+/* The loop's helpers are compiled into each clone of mgi_six_run. */
+#define HOT __attribute__((always_inline)) inline
+
 typedef struct {
     const mgi_six_scenario *sc;
     mgi_rigid6 plant;
@@ -145,8 +148,8 @@ void mgi_six_start_state(const mgi_six_scenario *sc, const mgi_six_env *env,
 /* Accelerometer truth: specific force at each site along its axes, in
  * base axes: Rb^T (a - g) + (Rb^T alpha) x p (centripetal terms of the
  * small base rates left out, second order). */
-void mgi_six_accel_truth(const mgi_six_layout *l, const mgi_six_base_motion *m,
-                         const mgi_rigid6_base *b, const double g[3], double *acc)
+static HOT void accel_truth(const mgi_six_layout *l, const mgi_six_base_motion *m,
+                            const mgi_rigid6_base *b, const double g[3], double *acc)
 {
     double fw[3], fb[3], ab[3];
     for (int i = 0; i < 3; i++)
@@ -173,10 +176,16 @@ void mgi_six_accel_truth(const mgi_six_layout *l, const mgi_six_base_motion *m,
     }
 }
 
+void mgi_six_accel_truth(const mgi_six_layout *l, const mgi_six_base_motion *m,
+                         const mgi_rigid6_base *b, const double g[3], double *acc)
+{
+    accel_truth(l, m, b, g, acc);
+}
+
 /* Contact bookkeeping per site axis; the running maxima are kept in
  * locals (the stores into the summary would otherwise be redone per
  * channel: the compiler cannot tell they do not alias disp). */
-static void track_contacts(run_ctx *r, const double *disp, mgi_six_summary *sum, double t)
+static HOT void track_contacts(run_ctx *r, const double *disp, mgi_six_summary *sum, double t)
 {
     const mgi_six_layout *l = &r->sc->layout;
     double lim = 0.5 * l->stroke_m, max_pen = sum->max_penetration_m;
@@ -210,7 +219,7 @@ static void track_contacts(run_ctx *r, const double *disp, mgi_six_summary *sum,
     }
 }
 
-static void gap_stats(run_ctx *r, mgi_six_summary *sum, double t)
+static HOT void gap_stats(run_ctx *r, mgi_six_summary *sum, double t)
 {
     const mgi_six_layout *l = &r->sc->layout;
     double tol = 0.05 * 0.5 * l->stroke_m, worst = 0.0;
@@ -227,7 +236,7 @@ static void gap_stats(run_ctx *r, mgi_six_summary *sum, double t)
 
 /* What the summary needs every step: the accelerations (the gaps are
  * measured already); currents and forces only for a sample handed out. */
-static void record(run_ctx *r, const double *v_old, const double *w_old, const double *w_new,
+static HOT void record(run_ctx *r, const double *v_old, const double *w_old, const double *w_new,
                    double rate_hz, double t, bool handed_out)
 {
     mgi_six_sample *s = &r->smp;
@@ -263,7 +272,7 @@ static void record_pose(run_ctx *r)
 /* The payload's world angular velocity and its gaps and site
  * displacements (disp: for the next step), all from one pose, which the
  * next step's first RK4 stage reuses. */
-static void measure(run_ctx *r, double *gap_m, double *disp, double ww[3])
+static HOT void measure(run_ctx *r, double *gap_m, double *disp, double ww[3])
 {
     mgi_rigid6_measure_cached(&r->plant, &r->x, r->b0, &r->pose, gap_m, disp);
     const double (*rot)[3] = r->pose.rot;
@@ -272,7 +281,7 @@ static void measure(run_ctx *r, double *gap_m, double *disp, double ww[3])
 }
 
 /* The plant over one controller period, substeps RK4 steps. */
-static void advance_plant(run_ctx *r, double h)
+static HOT void advance_plant(run_ctx *r, double h)
 {
     for (int k = 0; k < r->sc->substeps; k++) {
         mgi_six_env_eval(&r->env, 1, r->m1); /* the middle, only for bh */
@@ -340,13 +349,13 @@ static const mgi_real *as_real(const double *x, mgi_real *buf, size_t n)
 #endif
 }
 
-static void control(run_ctx *r, double *disp)
+static HOT void control(run_ctx *r, double *disp)
 {
     const mgi_six_scenario *sc = r->sc;
     size_t nch = 3 * sc->layout.n_sites, nm = sc->layout.n_magnets;
     double acc[MGI_SIX_MAX_CHANNELS], yg[MGI_SIX_MAX_CHANNELS], ya[MGI_SIX_MAX_CHANNELS];
     mgi_real gin[MGI_SIX_MAX_CHANNELS], ain[MGI_SIX_MAX_CHANNELS];
-    mgi_six_accel_truth(&sc->layout, r->m0, r->b0, r->g, acc);
+    accel_truth(&sc->layout, r->m0, r->b0, r->g, acc);
     const double *gs = disp, *as = acc; /* ideal sensors: the truth itself */
     if (!r->sens.ideal) {
         mgi_six_sensors_sample(&r->sens, disp, acc, yg, ya);
@@ -372,7 +381,7 @@ static void control(run_ctx *r, double *disp)
     }
 }
 
-static void rms_accumulate(run_ctx *r, double t)
+static HOT void rms_accumulate(run_ctx *r, double t)
 {
     if (t < 0.5 * r->sc->duration_s)
         return;
