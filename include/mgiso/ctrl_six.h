@@ -115,6 +115,7 @@ typedef struct {
     MGI_CTRL_SIX_ALIGN mgi_real alloc_w[MGI_CTRL_SIX_MAX_MAG / 2][6][2];
     MGI_CTRL_SIX_ALIGN mgi_real gap_w[MGI_CTRL_SIX_MAX_MAG / 2][6][2];
     MGI_CTRL_SIX_ALIGN mgi_real gap0_m[MGI_CTRL_SIX_MAX_MAG], hmin_m[MGI_CTRL_SIX_MAX_MAG];
+    mgi_real rsqrt_kappa[MGI_CTRL_SIX_MAX_MAG]; /* 1 / sqrt(kappa) per magnet */
     MGI_CTRL_SIX_ALIGN mgi_real ki_half_t[6];
     /* Opposed pairs to lift (j < k, in j order) and lone magnets to clip. */
     uint8_t lift[MGI_CTRL_SIX_MAX_MAG][2], lone[MGI_CTRL_SIX_MAX_MAG];

@@ -345,7 +345,9 @@ static uint32_t preload(const mgi_ctrl_six *restrict s, mgi_real *restrict f)
     return flags;
 }
 
-/* i = h sqrt(F / kappa), limited; h already floored. */
+/* i = h sqrt(F / kappa), limited; h already floored. 1/sqrt(kappa) is
+ * formed at init: a division and a sqrt per magnet would share the
+ * divider, the step's scarcest unit. */
 static uint32_t invert(const mgi_ctrl_six *restrict s, const mgi_real *force, const mgi_real *gap,
                        mgi_ctrl_six_out *restrict out)
 {
@@ -355,7 +357,7 @@ static uint32_t invert(const mgi_ctrl_six *restrict s, const mgi_real *force, co
         mgi_real h = gap[j], f = force[j];
         out->gap_est_m[j] = h;
         out->force_n[j] = f;
-        mgi_real i = h * r_sqrt(r_max(f, 0) / p->mag_kappa[j]);
+        mgi_real i = h * r_sqrt(r_max(f, 0)) * s->rsqrt_kappa[j]; /* no division */
         if (i > p->mag_imax_a[j]) {
             i = p->mag_imax_a[j];
             flags = MGI_CTRL_SIX_CURRENT_SAT;
