@@ -4,15 +4,6 @@
 
 #include <math.h>
 
-static mgi_real r_sqrt(mgi_real x)
-{
-#if defined(MGI_CTRL_FLOAT) && MGI_CTRL_FLOAT
-    return sqrtf(x);
-#else
-    return sqrt(x);
-#endif
-}
-
 static mgi_real r_abs(mgi_real x)
 {
 #if defined(MGI_CTRL_FLOAT) && MGI_CTRL_FLOAT
@@ -357,7 +348,7 @@ static uint32_t invert(const mgi_ctrl_six *restrict s, const mgi_real *force, co
         mgi_real h = gap[j], f = force[j];
         out->gap_est_m[j] = h;
         out->force_n[j] = f;
-        mgi_real i = h * r_sqrt(r_max(f, 0)) * s->rsqrt_kappa[j]; /* no division */
+        mgi_real i = h * mgi_ctrl_sqrt(r_max(f, 0)) * s->rsqrt_kappa[j]; /* no division */
         if (i > p->mag_imax_a[j]) {
             i = p->mag_imax_a[j];
             flags = MGI_CTRL_SIX_CURRENT_SAT;

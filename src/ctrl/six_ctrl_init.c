@@ -5,15 +5,6 @@
 
 #define TWO_PI MGI_R(6.283185307179586)
 
-static mgi_real r_sqrt(mgi_real x)
-{
-#if defined(MGI_CTRL_FLOAT) && MGI_CTRL_FLOAT
-    return sqrtf(x);
-#else
-    return sqrt(x);
-#endif
-}
-
 static mgi_real r_abs(mgi_real x)
 {
     return x < 0 ? -x : x;
@@ -284,7 +275,7 @@ static void step_layout(mgi_ctrl_six *s)
         }
         s->gap0_m[j] = p->mag_gap_m[j];
         s->hmin_m[j] = MGI_R(0.05) * p->mag_gap_m[j];
-        s->rsqrt_kappa[j] = 1 / r_sqrt(p->mag_kappa[j]);
+        s->rsqrt_kappa[j] = 1 / mgi_ctrl_sqrt(p->mag_kappa[j]);
         if (s->pair[j] < 0)
             s->lone[s->n_lone++] = (uint8_t)j;
         else if ((size_t)s->pair[j] > j) {
