@@ -20,12 +20,12 @@
  *    from the estimated pose. Cost per step, fixed: 2 x 6 n_ch + 2 x 6 n_mag
  *    multiply-adds, n_mag square roots and a few dozen filter operations.
  *
- * Gravity: the accelerometers read specific force f = a - g. With
+ * Gravity: the accelerometers read specific force f = a - g. Per DOF, with
  * gravity_estimate_hz = 0 the known gravity_m_s2 is added back and fed
  * forward as support; otherwise g is estimated as the low-passed -f
  * (1st order at that corner) and the rest is treated as base vibration:
- * for a varying g (the Learjet), at the price of a second high-pass on the
- * base-velocity feedforward.
+ * for a varying g (the Learjet: heave), at the price of a second high-pass
+ * on that DOF's base-velocity feedforward.
  *
  * All memory is in the caller's structs; init does the linear algebra in
  * plain loops (Gauss-Jordan), step is fixed-cost.
@@ -66,7 +66,7 @@ typedef struct {
     mgi_real fn_hz[6], zeta[6], integral_hz[6];
     mgi_real axis_mass_kg;        /* independent; <= 0: mass / number of sites */
     mgi_real gravity_m_s2[3];     /* known gravity (base frame) */
-    mgi_real gravity_estimate_hz; /* 0: use gravity_m_s2 */
+    mgi_real gravity_estimate_hz[6]; /* per DOF (independent: [0]); 0: use gravity_m_s2 */
     bool base_feedforward;        /* eq (19)'s c du/dt term */
     mgi_real base_highpass_hz;    /* leaky integrator of the accelerometers (> 0) */
     mgi_real deriv_hz;            /* corner of the filtered derivative */
@@ -98,7 +98,10 @@ typedef struct {
     MGI_CTRL_SIX_ALIGN mgi_real kp[MGI_CTRL_SIX_MAX_CH], kd[MGI_CTRL_SIX_MAX_CH],
         ki[MGI_CTRL_SIX_MAX_CH];
     /* discrete filter coefficients */
-    mgi_real d_a, d_b, lp_b, v_a, v_b, g_a, g_b, half_t;
+    mgi_real d_a, d_b, lp_b, v_a, v_b, half_t;
+    /* the gravity estimator per DOF: off is g_a = 1, g_b = 0 (held) */
+    mgi_real g_a[MGI_CTRL_SIX_MAX_CH], g_b[MGI_CTRL_SIX_MAX_CH];
+    bool any_g_est;
     /* state, per axis (aligned: the coupled step reads two DOF at once) */
     MGI_CTRL_SIX_ALIGN mgi_real q_prev[MGI_CTRL_SIX_MAX_CH], qd[MGI_CTRL_SIX_MAX_CH],
         integ[MGI_CTRL_SIX_MAX_CH];

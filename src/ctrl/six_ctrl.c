@@ -91,9 +91,9 @@ static uint32_t law_coupled(mgi_ctrl_six *restrict s, const mgi_real qf[6][2],
                             mgi_real acc[6], mgi_real qm[6])
 {
     const mgi_ctrl_six_params *p = &s->p;
-    if (p->gravity_estimate_hz > 0)
+    if (s->any_g_est) /* a DOF without holds its known g: g_a = 1, g_b = 0 */
         for (int k = 0; k < 6; k++) {
-            s->g_est[k] = s->g_a * s->g_est[k] - s->g_b * (qf[k][1] + s->f_prev[k]);
+            s->g_est[k] = s->g_a[k] * s->g_est[k] - s->g_b[k] * (qf[k][1] + s->f_prev[k]);
             s->f_prev[k] = qf[k][1];
         }
     if (p->base_feedforward) {
@@ -169,7 +169,7 @@ static void prime_coupled(mgi_ctrl_six *restrict s, const mgi_real qf[6][2])
     for (int k = 0; k < 6; k++) {
         mgi_real g_known = k < 3 ? p->gravity_m_s2[k] : 0;
         s->q_prev[k] = qf[k][0];
-        s->g_est[k] = p->gravity_estimate_hz > 0 ? -qf[k][1] : g_known;
+        s->g_est[k] = p->gravity_estimate_hz[k] > 0 ? -qf[k][1] : g_known;
         s->f_prev[k] = qf[k][1];
         s->a_prev[k] = qf[k][1] + s->g_est[k];
     }
@@ -256,7 +256,7 @@ static mgi_real axis_law(mgi_ctrl_six *s, size_t i, mgi_real q, mgi_real f, mgi_
                          uint32_t *flags)
 {
     const mgi_ctrl_six_params *p = &s->p;
-    bool est = p->gravity_estimate_hz > 0;
+    bool est = p->gravity_estimate_hz[0] > 0;
     if (!s->primed) { /* start in the steady state of the first sample */
         s->q_prev[i] = q;
         s->g_est[i] = est ? -f : g_known;
@@ -264,7 +264,7 @@ static mgi_real axis_law(mgi_ctrl_six *s, size_t i, mgi_real q, mgi_real f, mgi_
         s->a_prev[i] = f + s->g_est[i];
     }
     if (est)
-        s->g_est[i] = s->g_a * s->g_est[i] - s->g_b * (f + s->f_prev[i]);
+        s->g_est[i] = s->g_a[i] * s->g_est[i] - s->g_b[i] * (f + s->f_prev[i]);
     mgi_real g = s->g_est[i], a = f + g;
     s->qd[i] = s->d_a * s->qd[i] + s->d_b * (q - s->q_prev[i]);
     if (p->base_feedforward) { /* as in law_coupled */

@@ -92,7 +92,7 @@ static bool params_finite(const mgi_ctrl_six_params *p)
            finite_n(&p->inertia_kg_m2[0][0], 9) && finite_n(p->fn_hz, 6) &&
            finite_n(p->zeta, 6) && finite_n(p->integral_hz, 6) && finite_n(p->gravity_m_s2, 3) &&
            mgi_ctrl_finite(p->rate_hz) && mgi_ctrl_finite(p->mass_kg) &&
-           mgi_ctrl_finite(p->axis_mass_kg) && mgi_ctrl_finite(p->gravity_estimate_hz) &&
+           mgi_ctrl_finite(p->axis_mass_kg) && finite_n(p->gravity_estimate_hz, 6) &&
            mgi_ctrl_finite(p->base_highpass_hz) && mgi_ctrl_finite(p->deriv_hz) &&
            mgi_ctrl_finite(p->bias_force_n) && mgi_ctrl_finite(p->integral_limit_m_s) &&
            finite_n(p->accel_fb_beta, 6);
@@ -106,11 +106,11 @@ static bool params_in_range(const mgi_ctrl_six_params *p)
         return false;
     if (!(p->base_highpass_hz > 0 && p->base_highpass_hz < nyq) ||
         !(p->deriv_hz > 0 && p->deriv_hz < nyq) || p->bias_force_n < 0 ||
-        !(p->gravity_estimate_hz >= 0 && p->gravity_estimate_hz < nyq) ||
         !(p->integral_limit_m_s > 0))
         return false;
     for (int k = 0; k < 6; k++)
-        if (!(p->fn_hz[k] > 0 && p->fn_hz[k] < nyq / 10) || !(p->zeta[k] > 0) ||
+        if (!(p->gravity_estimate_hz[k] >= 0 && p->gravity_estimate_hz[k] < nyq) ||
+            !(p->fn_hz[k] > 0 && p->fn_hz[k] < nyq / 10) || !(p->zeta[k] > 0) ||
             !(p->integral_hz[k] >= 0 && p->integral_hz[k] < p->fn_hz[k]) ||
             !(p->accel_fb_beta[k] >= 0 && p->accel_fb_beta[k] < 1))
             return false;
@@ -236,15 +236,20 @@ static void filter_coefficients(mgi_ctrl_six *s)
     const mgi_ctrl_six_params *p = &s->p;
     mgi_real t = 1 / p->rate_hz, k2 = 2 / t;
     mgi_real wd = TWO_PI * p->deriv_hz, wh = TWO_PI * p->base_highpass_hz;
-    mgi_real wg = TWO_PI * p->gravity_estimate_hz;
     /* Tustin: D(s) = wd s/(s + wd), V(s) = 1/(s + wh), L(s) = wg/(s + wg). */
     s->d_a = (k2 - wd) / (k2 + wd);
     s->d_b = wd * k2 / (k2 + wd);
     s->lp_b = wd / (k2 + wd); /* the derivative's low-pass, for the feedforward */
     s->v_a = (1 - wh * t / 2) / (1 + wh * t / 2);
     s->v_b = (t / 2) / (1 + wh * t / 2);
-    s->g_a = (k2 - wg) / (k2 + wg);
-    s->g_b = wg / (k2 + wg);
+    s->any_g_est = false;
+    for (size_t k = 0; k < MGI_CTRL_SIX_MAX_CH; k++) { /* DOF k, or (independent) axis k */
+        size_t d = p->mode == MGI_CTRL_SIX_COUPLED && k < 6 ? k : 0;
+        mgi_real wg = TWO_PI * p->gravity_estimate_hz[d];
+        s->g_a[k] = (k2 - wg) / (k2 + wg); /* wg = 0: 1 and 0 exactly */
+        s->g_b[k] = wg / (k2 + wg);
+        s->any_g_est |= wg > 0;
+    }
     s->half_t = t / 2;
 }
 

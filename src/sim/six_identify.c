@@ -124,7 +124,7 @@ double complex mgi_six_dof_transmissibility(const mgi_ctrl_six_params *p, int do
     double wn = MGI_TWO_PI * (double)p->fn_hz[dof], kd = 2.0 * (double)p->zeta[dof] * wn;
     double ki = MGI_TWO_PI * (double)p->integral_hz[dof] * wn * wn;
     double wd = MGI_TWO_PI * (double)p->deriv_hz, wh = MGI_TWO_PI * (double)p->base_highpass_hz;
-    double wg = MGI_TWO_PI * (double)p->gravity_estimate_hz;
+    double wg = MGI_TWO_PI * (double)p->gravity_estimate_hz[dof];
     double complex s = I * MGI_TWO_PI * f_hz, lp = wd / (s + wd), hp = 0.0;
     if (p->base_feedforward) /* v = hp s U: what the estimator makes of the base velocity */
         hp = s / (s + wh) * (wg > 0.0 ? s / (s + wg) : 1.0);

@@ -72,7 +72,8 @@ static void every_channel_held(void **state)
         mgi_ctrl_six_params p;
         params(&p, kinds[variant & 1]);
         if (variant & 2)
-            p.gravity_estimate_hz = MGI_R(0.5);
+            for (int k = 0; k < 6; k++)
+                p.gravity_estimate_hz[k] = MGI_R(0.5);
         if (variant & 4) {
             p.base_feedforward = false;
             for (int k = 0; k < 6; k++)

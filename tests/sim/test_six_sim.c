@@ -230,6 +230,47 @@ static void analytic_keeps_integral_1g(void **state)
     free(sc);
 }
 
+/* sqrt(mean |T|^2) of DOF d over the base lines on it. */
+static double band_rms_t(const mgi_six_scenario *sc, const mgi_ctrl_six_params *p, int d)
+{
+    double t2 = 0.0;
+    size_t n = 0;
+    for (size_t k = 0; k < sc->env.n_lines; k++)
+        if (sc->env.line[k].dof == d) {
+            double complex t = mgi_six_dof_transmissibility(p, d, sc->env.line[k].freq_hz);
+            t2 += creal(t * conj(t)), n++;
+        }
+    assert_true(n > 10);
+    return sqrt(t2 / (double)n);
+}
+
+/* The Learjet parabola: the payload follows the 1.8 g pull-up and the low-g
+ * segment without touching a stop, while the jitter (random lines 2-20 Hz)
+ * is isolated in x and y as the coupled law predicts for those DOF:
+ * payload/base rms = sqrt(mean |T(f_k)|^2) over the base's own lines
+ * (second method: the continuous law against the nonlinear run). The
+ * per-DOF gravity estimate is what allows it: with heave's 1 Hz estimate
+ * on every DOF the prediction for x is 0.15, not 0.089. */
+static void learjet_parabola(void **state)
+{
+    (void)state;
+    mgi_six_scenario *sc = load("learjet.cfg");
+    mgi_six_summary sum;
+    mgi_error err;
+    assert_int_equal(mgi_six_run(sc, 0, NULL, NULL, &sum, &err), MGI_OK);
+    assert_int_equal(sum.contact_events, 0);
+    assert_true(sum.max_rel_disp_m < sum.stroke_limit_m);
+    mgi_ctrl_six_params all = sc->ctrl; /* heave's estimate on every DOF */
+    for (int k = 0; k < 6; k++)
+        all.gravity_estimate_hz[k] = sc->ctrl.gravity_estimate_hz[2];
+    for (int d = 0; d < 2; d++) {
+        double measured = sum.payload_rms[d] / sum.base_rms[d];
+        assert_close(measured, band_rms_t(sc, &sc->ctrl, d), 0.03, 0); /* measured <= 0.5 % */
+        assert_true(band_rms_t(sc, &all, d) > 1.5 * measured);
+    }
+    free(sc);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -240,6 +281,7 @@ int main(void)
         cmocka_unit_test(coupling_coupled_below_independent),
         cmocka_unit_test(orbit_example),
         cmocka_unit_test(analytic_keeps_integral_1g),
+        cmocka_unit_test(learjet_parabola),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
