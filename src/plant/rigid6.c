@@ -604,13 +604,13 @@ __attribute__((always_inline)) static inline void rk4_step(
         s->q[i] *= rn;
 }
 
-/* An x86-64-v4 clone where the CPU has it: the unrolled step spills less
- * with AVX-512's 32 registers, and its multiply-adds fuse (this file is
+/* x86-64-v4 and -v3 clones where the CPU has them: the unrolled step
+ * spills less with AVX-512's 32 registers, and its multiply-adds fuse (this file is
  * built with -ffp-contract=fast), about 5 % of the 6-DOF loop. Fused
  * products round once, so such a CPU's results differ from the baseline
  * build's in the last bits (docs/design-sixdof.md); a given machine
  * always computes the same ones. */
-__attribute__((target_clones("arch=x86-64-v4", "default")))
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 void mgi_rigid6_rk4_cached(const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_rigid6_pose_cache *c0,
                            const mgi_rigid6_base *b0, const mgi_rigid6_base *bh,
                            const mgi_rigid6_base *b1, const double *current_a, const double g[3],
@@ -663,7 +663,7 @@ __attribute__((always_inline)) static inline void measure_lanes(const mgi_rigid6
     }
 }
 
-__attribute__((target_clones("arch=x86-64-v4", "default")))
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 void mgi_rigid6_measure_cached(const mgi_rigid6 *p, const mgi_rigid6_state *s,
                                const mgi_rigid6_base *b, mgi_rigid6_pose_cache *c, double *gap_m,
                                double *disp_m)

@@ -425,8 +425,8 @@ static mgi_status setup(run_ctx *r, const mgi_six_scenario *sc, mgi_error *err)
                                 (double)sc->ctrl.rate_hz, sc->seed, err);
 }
 
-/* The x86-64-v4 clone fuses the loop's multiply-adds (see rigid6.c). */
-__attribute__((target_clones("arch=x86-64-v4", "default")))
+/* The x86-64-v4 and -v3 clones fuse the loop's multiply-adds (see rigid6.c). */
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 mgi_status mgi_six_run(const mgi_six_scenario *sc, size_t decimate, mgi_six_sample_fn cb,
                        void *ctx, mgi_six_summary *sum, mgi_error *err)
 {
