@@ -605,11 +605,11 @@ __attribute__((always_inline)) static inline void rk4_step(
 }
 
 /* x86-64-v4 and -v3 clones where the CPU has them: the unrolled step
- * spills less with AVX-512's 32 registers, and its multiply-adds fuse (this file is
- * built with -ffp-contract=fast), about 5 % of the 6-DOF loop. Fused
- * products round once, so such a CPU's results differ from the baseline
- * build's in the last bits (docs/design-sixdof.md); a given machine
- * always computes the same ones. */
+ * spills less with AVX-512's 32 registers, and its multiply-adds fuse
+ * (this file is built with -ffp-contract=fast), about 5 % of the 6-DOF
+ * loop. Fused products round once, so such a CPU's results differ from
+ * the baseline build's in the last bits (docs/design-sixdof.md); a given
+ * machine always computes the same ones. */
 __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 void mgi_rigid6_rk4_cached(const mgi_rigid6 *p, mgi_rigid6_state *s, const mgi_rigid6_pose_cache *c0,
                            const mgi_rigid6_base *b0, const mgi_rigid6_base *bh,
